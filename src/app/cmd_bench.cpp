@@ -13,6 +13,7 @@
 #include <random>
 #include <string>
 
+#include "app/bench_sph.hpp"
 #include "app/command.hpp"
 #include "deck/reader.hpp"
 #include "io/hdf5_states.hpp"
@@ -91,8 +92,9 @@ int bench_io(const deck::DeckResult& deck, int states) {
 }
 
 int run(const std::vector<std::string>& args) {
+  if (!args.empty() && args[0] == "sph") return bench_sph(args);
   if (args.empty() || (args[0] != "hex" && args[0] != "io")) {
-    std::fprintf(stderr, "usage: crater bench hex|io [--elements N] [--cycles K]\n");
+    std::fprintf(stderr, "usage: crater bench hex|io [--elements N] [--cycles K] | sph [--particles N] [--cycles K] [--ncbs C]\n");
     return kExitUsage;
   }
   long elements = 100000;
@@ -139,7 +141,9 @@ int run(const std::vector<std::string>& args) {
 
 }  // namespace
 
-CRATER_COMMAND("bench", "measure speed: `bench hex` times the hexahedron element loop, `bench io` the state writers",
-               "bench hex|io [--elements N] [--cycles K]", run)
+CRATER_COMMAND("bench",
+               "measure speed: `bench hex` times the hexahedron element loop, `bench sph` the SPH step, `bench io` the "
+               "state writers",
+               "bench hex|io [--elements N] [--cycles K] | sph [--particles N] [--cycles K] [--ncbs C]", run)
 
 }  // namespace crater::app

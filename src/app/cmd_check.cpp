@@ -38,15 +38,18 @@ void print_report(const deck::DeckResult& r) {
   }
 
   const auto s = model::summarize(m);
-  std::printf("\ncounts:\n  nodes %zu, solid elements %zu, SPH particles 0, parts %zu\n", m.nodes.size(), m.hexes.size(),
-              m.parts.size());
+  std::printf("\ncounts:\n  nodes %zu, solid elements %zu, SPH particles %zu, parts %zu\n", m.nodes.size(),
+              m.hexes.size(), m.particles.size(), m.parts.size());
   std::printf("\nparts:\n  %6s  %-20s %-16s %-28s %4s %4s %8s %9s %9s %13s  %s\n", "PID", "title", "section", "material",
               "EOS", "HG", "nodes", "elements", "particles", "mass", "centre of mass");
   for (const auto& ps : s.parts) {
     const auto& p = m.parts[static_cast<std::size_t>(ps.part)];
-    const auto& sec = m.sections[static_cast<std::size_t>(p.section)];
     const auto& mat = m.materials[static_cast<std::size_t>(p.material)];
-    const std::string section = std::to_string(sec.id) + " (ELFORM " + std::to_string(sec.elform) + ")";
+    // A part's section is a *SECTION_SOLID or a *SECTION_SPH (resolve gives it exactly one).
+    const std::string section =
+        p.is_sph() ? std::to_string(m.sph_sections[static_cast<std::size_t>(p.sph_section)].id) + " (SPH)"
+                   : std::to_string(m.sections[static_cast<std::size_t>(p.section)].id) + " (ELFORM " +
+                         std::to_string(m.sections[static_cast<std::size_t>(p.section)].elform) + ")";
     const std::string material = std::to_string(mat.id) + " (" + mat.type->keyword + ")";
     std::printf("  %6lld  %-20.20s %-16s %-28s %4lld %4lld %8zu %9zu %9zu %13.6g  (%.6g, %.6g, %.6g)\n",
                 static_cast<long long>(p.id), p.title.c_str(), section.c_str(), material.c_str(),

@@ -13,6 +13,7 @@
 
 #include "app/command.hpp"
 #include "deck/reader.hpp"
+#include "io/particle_stats.hpp"
 #include "io/restart.hpp"
 #include "io/run_outputs.hpp"
 #include "solver/explicit.hpp"
@@ -33,9 +34,13 @@ class Progress : public solver::StepObserver {
   Progress(io::RunOutputs& out, std::FILE* log, double end, bool quiet, long restart_every,
            std::function<void()> write_restart)
       : out_(out), log_(log), end_(end), quiet_(quiet), tty_(isatty(2) != 0), t0_(Clock::now()),
-        restart_every_(restart_every), write_restart_(std::move(write_restart)) {}
+        restart_every_(restart_every), write_restart_(std::move(write_restart)), states_seen_(out.states_written()) {}
   void on_step(const solver::State& s) override {
     out_.on_step(s);
+    if (out_.states_written() != states_seen_) {
+      states_seen_ = out_.states_written();
+      if (s.particles.n > 0) state_line(s);
+    }
     if (restart_every_ > 0 && s.cycle > 0 && s.cycle % restart_every_ == 0) write_restart_();
     const double wall = std::chrono::duration<double>(Clock::now() - t0_).count();
     const double frac = end_ > 0 ? s.time / end_ : 1;
@@ -58,6 +63,19 @@ class Progress : public solver::StepObserver {
   }
 
  private:
+  // One line per state: how many particles are still computed and how full their kernels are.
+  void state_line(const solver::State& s) {
+    const auto st = io::particle_stats(s.particles);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "state %zu at t=%.4e: particles active %zu/%zu, neighbours min %ld mean %.1f max %ld",
+                  states_seen_ - 1, s.time, st.active, st.count, st.neighbours_min, st.neighbours_mean, st.neighbours_max);
+    std::fprintf(log_, "%s\n", buf);
+    if (quiet_) return;
+    // On a terminal the line replaces the updating progress line, which comes back below it.
+    if (tty_) std::fprintf(stderr, "\r\033[K%s\n", buf);
+    else std::fprintf(stderr, "%s\n", buf);
+  }
+
   using Clock = std::chrono::steady_clock;
   io::RunOutputs& out_;
   std::FILE* log_;
@@ -67,6 +85,7 @@ class Progress : public solver::StepObserver {
   double next_line_ = 0, last_tty_ = -1;
   long restart_every_;
   std::function<void()> write_restart_;
+  std::size_t states_seen_;
 };
 
 std::string json_escape(const std::string& s) {
@@ -80,6 +99,24 @@ std::string json_escape(const std::string& s) {
     o += c;
   }
   return o;
+}
+
+// result.json's "particles": the count, those still computed, why the others left, the
+// neighbour counts at the end and how often the neighbour list was rebuilt.
+void write_particles_json(std::FILE* js, const solver::Particles& p, const solver::ExplicitSolver& solver) {
+  const auto st = io::particle_stats(p);
+  std::fprintf(js, ",\n  \"particles\": {\n    \"count\": %zu,\n    \"active\": %zu,\n    \"deactivated\": %zu,\n",
+               st.count, st.active, st.count - st.active);
+  std::fprintf(js, "    \"deactivated_by_reason\": {");
+  bool first = true;
+  for (const auto& [why, n] : solver.deactivations()) {
+    std::fprintf(js, "%s\"%s\": %ld", first ? "" : ", ", json_escape(why).c_str(), n);
+    first = false;
+  }
+  std::fprintf(js,
+               "},\n    \"neighbours_min\": %ld,\n    \"neighbours_mean\": %.6g,\n    \"neighbours_max\": %ld,\n"
+               "    \"neighbour_list_rebuilds\": %ld\n  }",
+               st.neighbours_min, st.neighbours_mean, st.neighbours_max, solver.sph().rebuilds());
 }
 
 int run(const std::vector<std::string>& args) {
@@ -188,12 +225,12 @@ int run(const std::vector<std::string>& args) {
     std::fprintf(log, "stopped: %s\n", term.message.c_str());
   }
   const auto& t = solver.times();
-  const double accounted = t.elements + t.assembly + t.nodes + t.boundaries + t.energy + t.output;
+  const double accounted = t.elements + t.particles + t.assembly + t.nodes + t.boundaries + t.energy + t.output;
   char table[800];
   std::snprintf(table, sizeof table,
-                "wall time by phase (s):\n  elements    %9.3f\n  assembly    %9.3f\n  nodes       %9.3f\n"
+                "wall time by phase (s):\n  elements    %9.3f\n  particles   %9.3f\n  assembly    %9.3f\n  nodes       %9.3f\n"
                 "  boundaries  %9.3f\n  energies    %9.3f\n  output      %9.3f\n  other       %9.3f\n  total       %9.3f\n",
-                t.elements, t.assembly, t.nodes, t.boundaries, t.energy, t.output, wall - accounted, wall);
+                t.elements, t.particles, t.assembly, t.nodes, t.boundaries, t.energy, t.output, wall - accounted, wall);
   std::fputs(table, log);
   if (!quiet) std::fputs(table, stderr);
   std::fclose(log);
@@ -214,10 +251,12 @@ int run(const std::vector<std::string>& args) {
                  "  \"cycles\": %ld,\n  \"wall_time_s\": %.3f,\n  \"peak_memory_mb\": %.1f,\n  \"threads\": %d,\n"
                  "  \"energy_ratio\": %.9g,\n  \"energy_ratio_min\": %.9g,\n  \"energy_ratio_max\": %.9g,\n"
                  "  \"energy_ratio_terms\": \"(kinetic + internal + hourglass + eroded kinetic + eroded internal + eroded "
-                 "hourglass) / (initial total + external work)\",\n  \"eroded_mass\": %.17g\n}\n",
+                 "hourglass) / (initial total + external work)\",\n  \"eroded_mass\": %.17g",
                  first ? "" : "\n  ", term.reason.c_str(), term.normal ? "true" : "false", json_escape(term.message).c_str(),
                  state.time, state.cycle, wall, peak_mb, omp_get_max_threads(), e.ratio(), state.ratio_min, state.ratio_max,
                  e.eroded_mass);
+    if (state.particles.n > 0) write_particles_json(js, state.particles, solver);
+    std::fprintf(js, "\n}\n");
     std::fclose(js);
   }
   if (!quiet)

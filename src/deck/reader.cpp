@@ -13,7 +13,8 @@ namespace {
 
 // The family of ids an unsupported keyword defines, if its first field is such an id.
 std::string id_family(const std::string& keyword) {
-  for (const char* f : {"SET_NODE", "SET_PART", "SET_SOLID", "SET_SEGMENT", "DEFINE_CURVE", "SECTION", "EOS", "PART", "MAT"})
+  for (const char* f :
+       {"SET_NODE", "SET_PART", "SET_SOLID", "SET_SEGMENT", "DEFINE_CURVE", "DEFINE_BOX", "SECTION", "EOS", "PART", "MAT"})
     if (keyword.rfind(f, 0) == 0) return f;
   return "";
 }

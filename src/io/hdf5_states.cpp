@@ -1,5 +1,6 @@
 #include "io/hdf5_states.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -55,7 +56,7 @@ Hdf5States::Hdf5States(const std::string& path, std::vector<StateField> fields, 
   file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) throw std::runtime_error("cannot create " + path);
   text_attribute(file_, "units", units);
-  text_attribute(file_, "order", "solver order; node_id and element_id give the deck ids");
+  text_attribute(file_, "order", "solver order; node_id, element_id and particles/particle_id give the deck ids");
 }
 
 void Hdf5States::visit(Archive& a) {
@@ -80,11 +81,15 @@ std::size_t Hdf5States::write(const solver::State& s) {
   attribute(g, "time", H5T_NATIVE_DOUBLE, &s.time);
   const long long cycle = s.cycle;
   attribute(g, "cycle", H5T_NATIVE_LLONG, &cycle);
+  // Particle fields go into a `particles` group of the state, with the particle positions:
+  // their arrays are as long as the particles, not the nodes.
+  const bool particles = std::any_of(fields_.begin(), fields_.end(), [](const StateField& f) { return f.at == At::Particle; });
+  const hid_t pg = particles ? H5Gcreate2(g, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT) : -1;
   std::size_t bytes = 0;
   std::vector<double> v;
   for (const auto& f : fields_) {
     f.fill(s, v);
-    bytes += dataset(g, f, v);
+    bytes += dataset(f.at == At::Particle ? pg : g, f, v);
   }
   // Coordinates and connectivity per state too, so that every state stands alone.
   v.resize(3 * s.nodes.n);
@@ -96,6 +101,18 @@ std::size_t Hdf5States::write(const solver::State& s) {
   bytes += dataset(g, {"coordinates", At::Node, 3, false, {}}, v);
   v.assign(s.hexes.conn.begin(), s.hexes.conn.end());
   bytes += dataset(g, {"connectivity", At::Element, 8, true, {}}, v);
+  if (particles) {
+    const auto& p = s.particles;
+    v.resize(3 * p.n);
+    for (std::size_t k = 0; k < p.n; ++k) {
+      const auto i = static_cast<std::size_t>(p.node[k]);
+      v[3 * k] = s.nodes.x[i];
+      v[3 * k + 1] = s.nodes.y[i];
+      v[3 * k + 2] = s.nodes.z[i];
+    }
+    bytes += dataset(pg, {"coordinates", At::Particle, 3, false, {}}, v);
+    H5Gclose(pg);
+  }
   H5Gclose(g);
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
   return bytes;

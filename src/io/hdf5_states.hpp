@@ -1,6 +1,7 @@
 #pragma once
 // The same states in one HDF5 file, states.h5: a group per state (/state_000000, ...) with
-// time and cycle attributes and one dataset per field, named as in the VTK files; the file
+// time and cycle attributes and one dataset per field, named as in the VTK files (the particle
+// fields, with the particles' coordinates, in the state's `particles` group); the file
 // is flushed after every state, so a killed run leaves every finished state readable.
 #include <hdf5.h>
 

@@ -35,6 +35,19 @@ void visit_state(Archive& a, solver::State& s) {
     a.doubles(std::string("elements/") + name, *v);
   a.bytes("elements/eroded", h.eroded);
   a.bytes("elements/failed", h.failed);
+  auto& p = s.particles;
+  for (auto [name, v] : {std::pair{"rho", &p.rho}, {"h", &p.h}, {"h0", &p.h0}, {"stress", &p.stress},
+                         {"plastic_strain", &p.plastic_strain}, {"history", &p.history},
+                         {"internal_energy", &p.internal_energy}, {"sound_speed", &p.sound_speed}, {"dt", &p.dt},
+                         {"de_internal", &p.de_internal}, {"force", &p.force}})
+    a.doubles(std::string("particles/") + name, *v);
+  a.bytes("particles/active", p.active);
+  // The neighbour counts of the last pass: what sphout, the states and result.json report for
+  // a run that resumes where it already ends (the next pass recounts them otherwise).
+  std::vector<double> neighbours(p.neighbours.begin(), p.neighbours.end());
+  a.doubles("particles/neighbours", neighbours);
+  p.neighbours.assign(neighbours.begin(), neighbours.end());
+  a.bytes("particles/failed", p.failed);
   auto& e = s.energy;
   for (auto [name, v] : {std::pair{"kinetic", &e.kinetic}, {"internal", &e.internal}, {"hourglass", &e.hourglass},
                          {"external_work", &e.external_work}, {"eroded_kinetic", &e.eroded_kinetic},

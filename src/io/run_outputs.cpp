@@ -63,6 +63,22 @@ RunOutputs::RunOutputs(const std::string& dir, const model::Model& m, const solv
     for (const auto& n : solver.setup().part_history_names) header += "," + n;
     elout_.file = std::make_unique<CsvFile>(dir + "/elout.csv", header, resume);
   }
+  if (o.sphout.requested && !o.history_particles.empty()) {
+    sphout_.dt = o.sphout.dt > 0 ? o.sphout.dt : end / 100;
+    sphout_.file = std::make_unique<CsvFile>(
+        dir + "/sphout.csv", "time,particle,density,h,pressure,sxx,syy,szz,sxy,syz,szx,plastic_strain,neighbours,active",
+        resume);
+  }
+  // A particle's mass as build_particles gives it (MASS, or the volume times the material's
+  // density): deactivation zeroes its node's mass, and matsum still books it as eroded.
+  const auto& sph = m.particles;
+  const auto& order = solver.setup().order;
+  particle_mass_.resize(sph.size());
+  for (std::size_t k = 0; k < sph.size(); ++k) {
+    const auto mp = static_cast<std::size_t>(order.model_of_particle[k]);
+    const double rho0 = solver.setup().parts[static_cast<std::size_t>(sph.part[mp])].material->reference_density();
+    particle_mass_[k] = sph.is_volume[mp] ? std::fabs(sph.mass[mp]) * rho0 : sph.mass[mp];
+  }
   if (o.d3plot.requested) {
     // DT, or the curve LCDT (interval against time), or NPLTC states over the run.
     states_.dt = o.d3plot.dt > 0 ? o.d3plot.dt : o.d3plot.npltc > 0 ? end / static_cast<double>(o.d3plot.npltc) : 0;
@@ -95,15 +111,14 @@ void RunOutputs::on_step(const solver::State& s) {
   if (due(matsum_, s)) write_matsum(s);
   if (due(nodout_, s)) write_nodout(s);
   if (due(elout_, s)) write_elout(s);
+  if (due(sphout_, s)) write_sphout(s);
   if (due(spcforc_, s)) write_spcforc(s);
   if (state_curve_) states_.dt = state_curve_->value(s.time);
   if (due(states_, s)) write_state(s);
 }
 
 void RunOutputs::visit(Archive& a) {
-  const std::pair<const char*, Stream*> streams[] = {{"glstat", &glstat_}, {"matsum", &matsum_}, {"nodout", &nodout_},
-                                                     {"elout", &elout_},   {"spcforc", &spcforc_}, {"states", &states_}};
-  for (auto [name, st] : streams) {
+  for (auto [name, st] : streams()) {
     const std::string base = std::string("outputs/") + name;
     a.scalar(base + "/next", st->next);
     a.scalar(base + "/last", st->last);  // the interval itself comes from the deck: a restart may change it
@@ -124,7 +139,7 @@ void RunOutputs::write_state(const solver::State& s) {
 }
 
 void RunOutputs::finish(const solver::State& s) {
-  for (Stream* st : {&glstat_, &matsum_, &nodout_, &elout_, &spcforc_, &states_}) st->next = std::min(st->next, s.time);
+  for (auto [name, st] : streams()) st->next = std::min(st->next, s.time);
   on_step(s);
 }
 
@@ -159,6 +174,24 @@ void RunOutputs::write_matsum(const solver::State& s) {
       mom[3 * p + 2] += dm * nd.vz[i];
     }
   }
+  // A particle is its node: the node's mass, momentum and kinetic energy are the particle's
+  // (its velocity the same half-step one as the hexahedra's nodes above).
+  const auto& sp = s.particles;
+  for (std::size_t k = 0; k < sp.n; ++k) {
+    const auto p = static_cast<std::size_t>(sp.part[k]);
+    if (!sp.active[k]) {
+      eroded[p] += particle_mass_[k];
+      continue;
+    }
+    const auto i = static_cast<std::size_t>(sp.node[k]);
+    const double dm = nd.mass[i];
+    ie[p] += sp.internal_energy[k];
+    mass[p] += dm;
+    ke[p] += 0.5 * dm * (nd.vx[i] * nd.vx[i] + nd.vy[i] * nd.vy[i] + nd.vz[i] * nd.vz[i]);
+    mom[3 * p] += dm * nd.vx[i];
+    mom[3 * p + 1] += dm * nd.vy[i];
+    mom[3 * p + 2] += dm * nd.vz[i];
+  }
   for (std::size_t p = 0; p < np; ++p)
     matsum_.file->row({s.time, static_cast<double>(m_.parts[p].id), ke[p], ie[p], hg[p], mom[3 * p], mom[3 * p + 1],
                        mom[3 * p + 2], mass[p], eroded[p]});
@@ -191,6 +224,19 @@ void RunOutputs::write_elout(const solver::State& s) {
     elout_.file->row(row);
   }
   elout_.file->flush();
+}
+
+void RunOutputs::write_sphout(const solver::State& s) {
+  const auto& p = s.particles;
+  const auto& o = solver_.setup().order;
+  for (auto idx : m_.outputs.history_particles) {
+    const auto k = static_cast<std::size_t>(o.particle_of_model[static_cast<std::size_t>(idx)]);
+    const double* sg = &p.stress[6 * k];
+    sphout_.file->row({s.time, static_cast<double>(m_.particles.node_id[static_cast<std::size_t>(idx)]), p.rho[k], p.h[k],
+                       -(sg[0] + sg[1] + sg[2]) / 3, sg[0], sg[1], sg[2], sg[3], sg[4], sg[5], p.plastic_strain[k],
+                       static_cast<double>(p.neighbours[k]), static_cast<double>(p.active[k])});
+  }
+  sphout_.file->flush();
 }
 
 void RunOutputs::write_spcforc(const solver::State& s) {

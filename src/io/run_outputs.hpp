@@ -1,7 +1,8 @@
 #pragma once
 // The CSV databases of a run, written on their intervals as the loop advances: glstat.csv
-// (always), matsum.csv, nodout.csv, elout.csv, spcforc.csv (when the deck asks). Each file
-// is flushed at every output time, so a killed run keeps what it wrote.
+// (always), matsum.csv, nodout.csv, elout.csv, sphout.csv, spcforc.csv (when the deck asks),
+// and the states (VTK and HDF5). Each file is flushed at every output time, so a killed run
+// keeps what it wrote.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -41,6 +42,8 @@ class RunOutputs : public solver::StepObserver {
   void on_step(const solver::State& s) override;
   // Forces the last rows at the final time.
   void finish(const solver::State& s);
+  // States written so far (a restart counts those of the run it continues).
+  std::size_t states_written() const { return vtk_ ? vtk_->count() : 0; }
 
  private:
   struct Stream {
@@ -55,12 +58,19 @@ class RunOutputs : public solver::StepObserver {
   void write_matsum(const solver::State& s);
   void write_nodout(const solver::State& s);
   void write_elout(const solver::State& s);
+  void write_sphout(const solver::State& s);
   void write_spcforc(const solver::State& s);
   void write_state(const solver::State& s);
 
   const model::Model& m_;
   const solver::ExplicitSolver& solver_;
-  Stream glstat_, matsum_, nodout_, elout_, spcforc_, states_;
+  Stream glstat_, matsum_, nodout_, elout_, sphout_, spcforc_, states_;
+  // Every stream, in the order they are written and recorded in the restart.
+  std::vector<std::pair<const char*, Stream*>> streams() {
+    return {{"glstat", &glstat_}, {"matsum", &matsum_}, {"nodout", &nodout_}, {"elout", &elout_},
+            {"spcforc", &spcforc_}, {"states", &states_}, {"sphout", &sphout_}};
+  }
+  std::vector<double> particle_mass_;  // each particle's mass at t = 0, for the eroded books of matsum
   std::unique_ptr<VtkStates> vtk_;
   std::unique_ptr<Hdf5States> h5_;
   const model::Curve* state_curve_ = nullptr;  // LCDT: the state interval as a function of time

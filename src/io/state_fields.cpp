@@ -4,6 +4,75 @@
 
 namespace crater::io {
 
+namespace {
+
+using Fill = std::function<void(const solver::State&, std::vector<double>&)>;
+
+// The fields of a material point, for the hexahedra (At::Element) and the particles
+// (At::Particle) alike: `Points` is solver::Hexes or solver::Particles, which name these
+// arrays the same way.
+template <class Points>
+void material_point_fields(std::vector<StateField>& f, At at, Points solver::State::*points, const solver::Setup& setup) {
+  f.push_back({"stress", at, 6, false, [points](const solver::State& s, std::vector<double>& out) { out = (s.*points).stress; }});
+  f.push_back({"pressure", at, 1, false, [points](const solver::State& s, std::vector<double>& out) {
+                 const auto& q = s.*points;
+                 out.resize(q.n);
+                 for (std::size_t e = 0; e < q.n; ++e) {
+                   const double* t = &q.stress[6 * e];
+                   out[e] = -(t[0] + t[1] + t[2]) / 3;
+                 }
+               }});
+  f.push_back({"von_mises", at, 1, false, [points](const solver::State& s, std::vector<double>& out) {
+                 const auto& q = s.*points;
+                 out.resize(q.n);
+                 for (std::size_t e = 0; e < q.n; ++e) {
+                   const double* t = &q.stress[6 * e];
+                   const double mean = (t[0] + t[1] + t[2]) / 3;
+                   const double j2 = 0.5 * ((t[0] - mean) * (t[0] - mean) + (t[1] - mean) * (t[1] - mean) + (t[2] - mean) * (t[2] - mean)) +
+                                     t[3] * t[3] + t[4] * t[4] + t[5] * t[5];
+                   out[e] = std::sqrt(3 * j2);
+                 }
+               }});
+  f.push_back({"effective_plastic_strain", at, 1, false,
+               [points](const solver::State& s, std::vector<double>& out) { out = (s.*points).plastic_strain; }});
+  // Every history variable a material declares, by name (0 where a part's material has none).
+  const auto* su = &setup;
+  for (std::size_t k = 0; k < setup.part_history_names.size(); ++k) {
+    f.push_back({setup.part_history_names[k], at, 1, false, [su, k, points](const solver::State& s, std::vector<double>& out) {
+                   const auto& q = s.*points;
+                   out.assign(q.n, 0.0);
+                   for (std::size_t e = 0; e < q.n; ++e) {
+                     const int j = su->history_slot[static_cast<std::size_t>(q.part[e])][k];
+                     if (j >= 0) out[e] = q.history[q.history_offset[e] + static_cast<std::size_t>(j)];
+                   }
+                 }});
+  }
+}
+
+// A node field seen at the particles: each particle takes its node's values.
+Fill at_particle_nodes(Fill node_fill, int components) {
+  return [node_fill = std::move(node_fill), components](const solver::State& s, std::vector<double>& out) {
+    std::vector<double> all;
+    node_fill(s, all);
+    const auto& p = s.particles;
+    const auto c = static_cast<std::size_t>(components);
+    out.resize(c * p.n);
+    for (std::size_t k = 0; k < p.n; ++k)
+      for (std::size_t d = 0; d < c; ++d) out[c * k + d] = all[c * static_cast<std::size_t>(p.node[k]) + d];
+  };
+}
+
+}  // namespace
+
+std::size_t count_at(const solver::State& s, At at) {
+  switch (at) {
+    case At::Node: return s.nodes.n;
+    case At::Element: return s.hexes.n;
+    case At::Particle: return s.particles.n;
+  }
+  return 0;
+}
+
 std::vector<StateField> state_fields(const model::Model& m, const solver::Setup& setup) {
   std::vector<StateField> f;
   const auto* mm = &m;
@@ -25,6 +94,7 @@ std::vector<StateField> state_fields(const model::Model& m, const solver::Setup&
                  for (std::size_t i = 0; i < s.nodes.n; ++i)
                    out[i] = static_cast<double>(mm->nodes.id[static_cast<std::size_t>(su->order.model_of_node[i])]);
                }});
+  const std::size_t first_motion = f.size();
   f.push_back({"displacement", At::Node, 3, false, [mm, su](const solver::State& s, std::vector<double>& out) {
                  const auto& nd = s.nodes;
                  out.resize(3 * nd.n);
@@ -37,6 +107,7 @@ std::vector<StateField> state_fields(const model::Model& m, const solver::Setup&
                }});
   f.push_back({"velocity", At::Node, 3, false, node3(&solver::Nodes::vx, &solver::Nodes::vy, &solver::Nodes::vz)});
   f.push_back({"acceleration", At::Node, 3, false, node3(&solver::Nodes::ax, &solver::Nodes::ay, &solver::Nodes::az)});
+  const std::size_t end_motion = f.size();
   f.push_back({"element_id", At::Element, 1, true, [mm, su](const solver::State& s, std::vector<double>& out) {
                  out.resize(s.hexes.n);
                  for (std::size_t e = 0; e < s.hexes.n; ++e)
@@ -50,37 +121,33 @@ std::vector<StateField> state_fields(const model::Model& m, const solver::Setup&
   f.push_back({"eroded", At::Element, 1, true, [](const solver::State& s, std::vector<double>& out) {
                  out.assign(s.hexes.eroded.begin(), s.hexes.eroded.end());
                }});
-  f.push_back({"stress", At::Element, 6, false,
-               [](const solver::State& s, std::vector<double>& out) { out = s.hexes.stress; }});
-  f.push_back({"pressure", At::Element, 1, false, [](const solver::State& s, std::vector<double>& out) {
-                 out.resize(s.hexes.n);
-                 for (std::size_t e = 0; e < s.hexes.n; ++e) {
-                   const double* t = &s.hexes.stress[6 * e];
-                   out[e] = -(t[0] + t[1] + t[2]) / 3;
-                 }
+  material_point_fields(f, At::Element, &solver::State::hexes, setup);
+  if (m.particles.size() == 0) return f;
+
+  // A particle's id is its node's id (*ELEMENT_SPH NID).
+  f.push_back({"particle_id", At::Particle, 1, true, [mm, su](const solver::State& s, std::vector<double>& out) {
+                 out.resize(s.particles.n);
+                 for (std::size_t k = 0; k < s.particles.n; ++k)
+                   out[k] = static_cast<double>(mm->particles.node_id[static_cast<std::size_t>(su->order.model_of_particle[k])]);
                }});
-  f.push_back({"von_mises", At::Element, 1, false, [](const solver::State& s, std::vector<double>& out) {
-                 out.resize(s.hexes.n);
-                 for (std::size_t e = 0; e < s.hexes.n; ++e) {
-                   const double* t = &s.hexes.stress[6 * e];
-                   const double mean = (t[0] + t[1] + t[2]) / 3;
-                   const double j2 = 0.5 * ((t[0] - mean) * (t[0] - mean) + (t[1] - mean) * (t[1] - mean) + (t[2] - mean) * (t[2] - mean)) +
-                                     t[3] * t[3] + t[4] * t[4] + t[5] * t[5];
-                   out[e] = std::sqrt(3 * j2);
-                 }
+  f.push_back({"part_id", At::Particle, 1, true, [mm](const solver::State& s, std::vector<double>& out) {
+                 out.resize(s.particles.n);
+                 for (std::size_t k = 0; k < s.particles.n; ++k)
+                   out[k] = static_cast<double>(mm->parts[static_cast<std::size_t>(s.particles.part[k])].id);
                }});
-  f.push_back({"effective_plastic_strain", At::Element, 1, false,
-               [](const solver::State& s, std::vector<double>& out) { out = s.hexes.plastic_strain; }});
-  // Every history variable a material declares, by name (0 where a part's material has none).
-  for (std::size_t k = 0; k < setup.part_history_names.size(); ++k) {
-    f.push_back({setup.part_history_names[k], At::Element, 1, false, [su, k](const solver::State& s, std::vector<double>& out) {
-                   out.assign(s.hexes.n, 0.0);
-                   for (std::size_t e = 0; e < s.hexes.n; ++e) {
-                     const int j = su->history_slot[static_cast<std::size_t>(s.hexes.part[e])][k];
-                     if (j >= 0) out[e] = s.hexes.history[s.hexes.history_offset[e] + static_cast<std::size_t>(j)];
-                   }
-                 }});
-  }
+  f.push_back({"active", At::Particle, 1, true, [](const solver::State& s, std::vector<double>& out) {
+                 out.assign(s.particles.active.begin(), s.particles.active.end());
+               }});
+  for (std::size_t k = first_motion; k < end_motion; ++k)
+    f.push_back({f[k].name, At::Particle, f[k].components, f[k].integer, at_particle_nodes(f[k].fill, f[k].components)});
+  f.push_back({"density", At::Particle, 1, false, [](const solver::State& s, std::vector<double>& out) { out = s.particles.rho; }});
+  f.push_back({"h", At::Particle, 1, false, [](const solver::State& s, std::vector<double>& out) { out = s.particles.h; }});
+  // Particles (and symmetry ghosts) inside the support at the last pass: few means a
+  // deficient kernel sum, where SPH loses accuracy.
+  f.push_back({"neighbours", At::Particle, 1, true, [](const solver::State& s, std::vector<double>& out) {
+                 out.assign(s.particles.neighbours.begin(), s.particles.neighbours.end());
+               }});
+  material_point_fields(f, At::Particle, &solver::State::particles, setup);
   return f;
 }
 

@@ -1,8 +1,10 @@
 #include "io/vtk_states.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 namespace crater::io {
@@ -15,14 +17,19 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
   if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
 }
 
-}  // namespace
+// What one .vtu holds: its points (node or particle positions) and cells of one VTK type, the
+// fields at `point_at` as point data and those at `cell_at` (if any) as cell data.
+struct Grid {
+  std::size_t points = 0, cells = 0, per_cell = 0;
+  std::uint8_t type = 0;
+  At point_at = At::Node;
+  std::optional<At> cell_at;
+  std::function<void(std::vector<double>&)> coordinates;  // 3 per point
+  std::function<void(std::vector<std::int64_t>&)> connectivity;  // per_cell per cell
+};
 
-VtkStates::VtkStates(std::string dir, std::string stem, std::vector<StateField> fields)
-    : dir_(std::move(dir)), stem_(std::move(stem)), fields_(std::move(fields)) {}
-
-std::size_t VtkStates::write(const solver::State& s) {
-  const auto& nd = s.nodes;
-  const auto& h = s.hexes;
+std::size_t write_grid(const std::string& path, const solver::State& s, const std::vector<StateField>& fields,
+                       const Grid& g) {
   // Offsets first (every array's size is known from the mesh), then the XML, then the arrays
   // streamed one by one: no copy of the whole state in memory.
   std::size_t offset = 0;
@@ -31,20 +38,23 @@ std::size_t VtkStates::write(const solver::State& s) {
     offset += sizeof(std::uint64_t) + bytes;
     return at;
   };
+  std::vector<const StateField*> written;
   std::string point_xml, cell_xml;
-  for (const auto& f : fields_) {
-    const std::size_t n = (f.at == At::Node ? nd.n : h.n) * static_cast<std::size_t>(f.components);
+  for (const auto& f : fields) {
+    const bool on_points = f.at == g.point_at, on_cells = g.cell_at && f.at == *g.cell_at;
+    if (!on_points && !on_cells) continue;
+    written.push_back(&f);
+    const std::size_t n = (on_points ? g.points : g.cells) * static_cast<std::size_t>(f.components);
     const std::size_t at = reserve(8 * n);
-    (f.at == At::Node ? point_xml : cell_xml) +=
+    (on_points ? point_xml : cell_xml) +=
         "        <DataArray type=\"" + std::string(f.integer ? "Int64" : "Float64") + "\" Name=\"" + f.name +
         "\" NumberOfComponents=\"" + std::to_string(f.components) + "\" format=\"appended\" offset=\"" +
         std::to_string(at) + "\"/>\n";
   }
-  const std::size_t off_points = reserve(24 * nd.n), off_conn = reserve(8 * 8 * h.n), off_offsets = reserve(8 * h.n),
-                    off_types = reserve(h.n);
+  const std::size_t off_points = reserve(24 * g.points), off_conn = reserve(8 * g.per_cell * g.cells),
+                    off_offsets = reserve(8 * g.cells), off_types = reserve(g.cells);
 
-  const std::string name = file_name(written_.size());
-  const std::string path = dir_ + "/" + name, tmp = path + ".tmp";
+  const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw std::runtime_error("cannot write " + tmp);
   std::fprintf(f,
@@ -53,7 +63,7 @@ std::size_t VtkStates::write(const solver::State& s) {
                "      <DataArray type=\"Float64\" Name=\"TIME\" NumberOfTuples=\"1\" format=\"ascii\">%.17g</DataArray>\n"
                "      <DataArray type=\"Int64\" Name=\"CYCLE\" NumberOfTuples=\"1\" format=\"ascii\">%ld</DataArray>\n"
                "    </FieldData>\n    <Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
-               s.time, s.cycle, nd.n, h.n);
+               s.time, s.cycle, g.points, g.cells);
   std::fprintf(f, "      <PointData>\n%s      </PointData>\n      <CellData>\n%s      </CellData>\n", point_xml.c_str(),
                cell_xml.c_str());
   std::fprintf(f,
@@ -71,59 +81,111 @@ std::size_t VtkStates::write(const solver::State& s) {
   };
   std::vector<double> values;
   std::vector<std::int64_t> ints;
-  for (const auto& fd : fields_) {
-    fd.fill(s, values);
-    if (fd.integer) {
+  for (const StateField* fd : written) {
+    fd->fill(s, values);
+    if (fd->integer) {
       ints.assign(values.begin(), values.end());
       put(ints.data(), 8 * ints.size());
     } else {
       put(values.data(), 8 * values.size());
     }
   }
-  values.resize(3 * nd.n);
-  for (std::size_t i = 0; i < nd.n; ++i) {
-    values[3 * i] = nd.x[i];
-    values[3 * i + 1] = nd.y[i];
-    values[3 * i + 2] = nd.z[i];
-  }
+  g.coordinates(values);
   put(values.data(), 8 * values.size());
-  ints.assign(h.conn.begin(), h.conn.end());
+  g.connectivity(ints);
   put(ints.data(), 8 * ints.size());
-  ints.resize(h.n);
-  for (std::size_t e = 0; e < h.n; ++e) ints[e] = static_cast<std::int64_t>(8 * (e + 1));
+  ints.resize(g.cells);
+  for (std::size_t e = 0; e < g.cells; ++e) ints[e] = static_cast<std::int64_t>(g.per_cell * (e + 1));
   put(ints.data(), 8 * ints.size());
-  const std::vector<std::uint8_t> types(h.n, 12);  // VTK_HEXAHEDRON, same node order as LS-DYNA
+  const std::vector<std::uint8_t> types(g.cells, g.type);
   put(types.data(), types.size());
   std::fprintf(f, "\n  </AppendedData>\n</VTKFile>\n");
   if (std::ferror(f) || std::fclose(f) != 0) throw std::runtime_error("cannot write " + tmp);
   rename_into_place(tmp, path);
-  written_.emplace_back(s.time, name);
-  write_series();
   return offset;
 }
 
-std::string VtkStates::file_name(std::size_t index) const {
+}  // namespace
+
+VtkStates::VtkStates(std::string dir, std::string stem, std::vector<StateField> fields, std::string particle_stem)
+    : dir_(std::move(dir)), stem_(std::move(stem)), particle_stem_(std::move(particle_stem)), fields_(std::move(fields)) {
+  particles_ = std::any_of(fields_.begin(), fields_.end(), [](const StateField& f) { return f.at == At::Particle; });
+}
+
+std::size_t VtkStates::write(const solver::State& s) {
+  const auto& nd = s.nodes;
+  const auto& h = s.hexes;
+  const std::size_t index = written_.size();
+  Grid hexes{.points = nd.n,
+             .cells = h.n,
+             .per_cell = 8,
+             .type = 12,  // VTK_HEXAHEDRON, same node order as LS-DYNA
+             .point_at = At::Node,
+             .cell_at = At::Element,
+             .coordinates =
+                 [&nd](std::vector<double>& v) {
+                   v.resize(3 * nd.n);
+                   for (std::size_t i = 0; i < nd.n; ++i) {
+                     v[3 * i] = nd.x[i];
+                     v[3 * i + 1] = nd.y[i];
+                     v[3 * i + 2] = nd.z[i];
+                   }
+                 },
+             .connectivity = [&h](std::vector<std::int64_t>& c) { c.assign(h.conn.begin(), h.conn.end()); }};
+  std::size_t bytes = write_grid(dir_ + "/" + file_name(stem_, index), s, fields_, hexes);
+  if (particles_) {
+    // Particles only: deactivated ones stay in the file (active = 0), so that every state has
+    // the same points and a threshold on `active` hides them.
+    const auto& p = s.particles;
+    Grid particles{.points = p.n,
+                   .cells = p.n,
+                   .per_cell = 1,
+                   .type = 1,  // VTK_VERTEX
+                   .point_at = At::Particle,
+                   .cell_at = std::nullopt,
+                   .coordinates =
+                       [&nd, &p](std::vector<double>& v) {
+                         v.resize(3 * p.n);
+                         for (std::size_t k = 0; k < p.n; ++k) {
+                           const auto i = static_cast<std::size_t>(p.node[k]);
+                           v[3 * k] = nd.x[i];
+                           v[3 * k + 1] = nd.y[i];
+                           v[3 * k + 2] = nd.z[i];
+                         }
+                       },
+                   .connectivity =
+                       [&p](std::vector<std::int64_t>& c) {
+                         c.resize(p.n);
+                         for (std::size_t k = 0; k < p.n; ++k) c[k] = static_cast<std::int64_t>(k);
+                       }};
+    bytes += write_grid(dir_ + "/" + file_name(particle_stem_, index), s, fields_, particles);
+  }
+  written_.push_back(s.time);
+  write_series(stem_);
+  if (particles_) write_series(particle_stem_);
+  return bytes;
+}
+
+std::string VtkStates::file_name(const std::string& stem, std::size_t index) const {
   char name[64];
-  std::snprintf(name, sizeof name, "%s_%06zu.vtu", stem_.c_str(), index);
-  return name;
+  std::snprintf(name, sizeof name, "_%06zu.vtu", index);
+  return stem + name;
 }
 
 void VtkStates::visit(Archive& a) {
-  std::vector<double> times;
-  for (const auto& w : written_) times.push_back(w.first);
-  a.doubles("outputs/vtk_times", times);
-  written_.clear();
-  for (std::size_t k = 0; k < times.size(); ++k) written_.emplace_back(times[k], file_name(k));
-  if (!written_.empty()) write_series();
+  a.doubles("outputs/vtk_times", written_);
+  if (written_.empty()) return;
+  write_series(stem_);
+  if (particles_) write_series(particle_stem_);
 }
 
-void VtkStates::write_series() {
-  const std::string path = dir_ + "/" + stem_ + ".pvd", tmp = path + ".tmp";
+void VtkStates::write_series(const std::string& stem) const {
+  const std::string path = dir_ + "/" + stem + ".pvd", tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + tmp);
   std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n");
-  for (const auto& [t, name] : written_)
-    std::fprintf(f, "    <DataSet timestep=\"%.17g\" part=\"0\" file=\"%s\"/>\n", t, name.c_str());
+  for (std::size_t k = 0; k < written_.size(); ++k)
+    std::fprintf(f, "    <DataSet timestep=\"%.17g\" part=\"0\" file=\"%s\"/>\n", written_[k], file_name(stem, k).c_str());
   std::fprintf(f, "  </Collection>\n</VTKFile>\n");
   std::fclose(f);
   rename_into_place(tmp, path);

@@ -36,7 +36,70 @@ struct Part {
   std::string title;
   DeckId secid = 0, mid = 0, eosid = 0, hgid = 0;
   SourceLoc loc;
-  Index section = kNone, material = kNone, hourglass = kNone;
+  // resolved: SECID names either a *SECTION_SOLID (section) or a *SECTION_SPH (sph_section)
+  Index section = kNone, sph_section = kNone, material = kNone, hourglass = kNone;
+  bool is_sph() const { return sph_section != kNone; }
+};
+
+// *ELEMENT_SPH: each particle is a node (NID) with a part and a mass. MASS < 0 or the _VOLUME
+// option gives the particle's volume instead (mass = volume x the material's density).
+struct SphElements {
+  std::vector<DeckId> node_id;
+  std::vector<DeckId> part_id;
+  std::vector<double> mass;            // as written: a mass, or a volume where is_volume
+  std::vector<std::uint8_t> is_volume; // 1: `mass` holds |volume|
+  std::vector<SourceLoc> loc;
+  // resolved
+  std::vector<Index> node;
+  std::vector<Index> part;
+  std::size_t size() const { return node_id.size(); }
+};
+
+struct SectionSph {  // *SECTION_SPH
+  DeckId id = 0;
+  std::string title;
+  double cslh = 1.2;   // h0 = CSLH x the part's initial spacing
+  double hmin = 0.2, hmax = 2.0;  // h stays within [HMIN h0, HMAX h0]
+  double sphini = 0;   // > 0: the initial h, instead of the computed one
+  double death = 1e20; // the particles of the section stop being computed after this time
+  double start = 0;    // ... and start being computed at this time
+  int sphkern = 0;     // 0: cubic B-spline
+  SourceLoc loc;
+};
+
+struct ControlSph {  // *CONTROL_SPH, LS-DYNA's defaults
+  bool given = false;
+  int ncbs = 1;           // cycles between neighbour searches (at most; the skin may force one sooner)
+  DeckId boxid = 0;       // particles leaving this *DEFINE_BOX are deactivated (0: none)
+  double death = 1e20;    // DT: the time SPH computation stops
+  int idim = 3;
+  int nmneigh = 150;      // neighbours a particle may have before the search reports it
+  int form = 0;           // 0 standard, 1 renormalized, 2 symmetric, 3 symmetric renormalized
+  double start = 0;       // SPH computation starts at this time
+  double maxv = 1e15;     // particles faster than this are deactivated
+  int cont = 0;           // 0: particles of different SPH parts interact
+  int deriv = 0;          // 0: dh/dt = h div(v) / 3; 1: the cube-root variant
+  int ini = 0, ishow = 0, ierod = 0, icont = 0, iavis = 0, isymp = 100;
+  int ithk = 0;           // contact thickness from the particle volume (0: zero)
+  SourceLoc loc;
+  Index box = kNone;      // resolved
+};
+
+struct Box {  // *DEFINE_BOX
+  DeckId id = 0;
+  std::string title;
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0, zmin = 0, zmax = 0;
+  SourceLoc loc;
+  bool contains(double x, double y, double z) const {
+    return x >= xmin && x <= xmax && y >= ymin && y <= ymax && z >= zmin && z <= zmax;
+  }
+};
+
+// *BOUNDARY_SPH_SYMMETRY_PLANE: the plane through `tail`, normal along tail -> head, which
+// points into the body.
+struct SphSymmetryPlane {
+  std::array<double, 3> tail{}, head{};
+  SourceLoc loc;
 };
 
 struct SectionSolid {
@@ -181,19 +244,25 @@ struct HistoryRequest {
 };
 
 struct Outputs {
-  OutputInterval d3plot, glstat, matsum, nodout, elout, spcforc;
+  OutputInterval d3plot, glstat, matsum, nodout, elout, spcforc, sphout;
   long d3dump_cycles = 0;  // *DATABASE_BINARY_D3DUMP: a restart every this many cycles (0: none)
   long runrsf_cycles = 0;  // *DATABASE_BINARY_RUNRSF: the running restart's interval
-  std::vector<HistoryRequest> history_node, history_solid;
+  std::vector<HistoryRequest> history_node, history_solid, history_sph;
   std::vector<Index> history_nodes, history_solids;  // resolved, in request order
+  std::vector<Index> history_particles;  // resolved: indices into Model::particles, in request order
 };
 
 struct Model {
   std::string title;
   NodeStore nodes;
   HexElements hexes;
+  SphElements particles;
   std::vector<Part> parts;
   std::vector<SectionSolid> sections;
+  std::vector<SectionSph> sph_sections;
+  ControlSph control_sph;
+  std::vector<Box> boxes;
+  std::vector<SphSymmetryPlane> sph_symmetry_planes;
   std::vector<Material> materials;
   std::vector<Hourglass> hourglasses;
   std::vector<IdSet> node_sets, part_sets, solid_sets;
@@ -221,6 +290,8 @@ struct Model {
   std::unordered_map<DeckId, Index> part_index, section_index, material_index, hourglass_index, curve_index;
   std::unordered_map<DeckId, Index> node_set_index, part_set_index, solid_set_index, segment_set_index;
   std::unordered_map<DeckId, Index> hex_index;
+  std::unordered_map<DeckId, Index> box_index, sph_section_index;
+  std::unordered_map<DeckId, Index> particle_index;  // node id -> index into particles
 };
 
 }  // namespace crater::model

@@ -70,6 +70,8 @@ class Resolver {
     index_all();
     resolve_elements();
     resolve_parts();
+    resolve_particles();
+    check_element_parts();
     resolve_sets();
     resolve_boundaries();
     resolve_initial_velocities();
@@ -90,6 +92,14 @@ class Resolver {
         fixed("ELEMENT_SOLID"), d_, "EID", "element");
     index_items(m_.part_index, m_.parts, d_, "PART", "PID", "part");
     index_items(m_.section_index, m_.sections, d_, "SECTION_SOLID", "SECID", "section");
+    index_items(m_.sph_section_index, m_.sph_sections, d_, "SECTION_SPH", "SECID", "section");
+    check_shared_section_ids();
+    const auto& sph = m_.particles;
+    // A particle's id is its node's id, so a node can be one particle only.
+    index_ids(
+        m_.particle_index, sph.size(), [&](std::size_t i) { return sph.node_id[i]; },
+        [&](std::size_t i) { return sph.loc[i]; }, fixed("ELEMENT_SPH"), d_, "NID", "SPH particle");
+    index_items(m_.box_index, m_.boxes, d_, "DEFINE_BOX", "BOXID", "box");
     index_ids(
         m_.material_index, m_.materials.size(), [&](std::size_t i) { return m_.materials[i].id; },
         [&](std::size_t i) { return m_.materials[i].loc; }, [&](std::size_t i) { return m_.materials[i].type->keyword; },
@@ -100,6 +110,18 @@ class Resolver {
     index_items(m_.part_set_index, m_.part_sets, d_, "SET_PART", "SID", "part set");
     index_items(m_.solid_set_index, m_.solid_sets, d_, "SET_SOLID", "SID", "solid set");
     index_items(m_.segment_set_index, m_.segment_sets, d_, "SET_SEGMENT", "SID", "segment set");
+  }
+
+  // A part's SECID names a section of any kind, so the section keywords share one set of ids.
+  void check_shared_section_ids() {
+    Limited dup(d_, "SECTION_SPH", "SECID");
+    for (const auto& s : m_.sph_sections) {
+      const Index solid = lookup(m_.section_index, s.id);
+      if (solid != kNone)
+        dup.error(s.loc, "section id " + id_str(s.id) + " is also a *SECTION_SOLID (at " +
+                             d_.files().where(m_.sections[static_cast<std::size_t>(solid)].loc) +
+                             "): a section id names one section, whatever its keyword");
+    }
   }
 
   void resolve_elements() {
@@ -123,9 +145,11 @@ class Resolver {
   void resolve_parts() {
     for (auto& p : m_.parts) {
       p.section = lookup(m_.section_index, p.secid);
+      if (p.section == kNone) p.sph_section = lookup(m_.sph_section_index, p.secid);
       // An id of 0 failed to read and has been reported already.
-      if (p.section == kNone && p.secid != 0 && !m_.refused("SECTION", p.secid))
-        d_.error(p.loc, "PART", "SECID", "part " + id_str(p.id) + ": section " + id_str(p.secid) + " is not defined (*SECTION_SOLID)");
+      if (p.section == kNone && p.sph_section == kNone && p.secid != 0 && !m_.refused("SECTION", p.secid))
+        d_.error(p.loc, "PART", "SECID",
+                 "part " + id_str(p.id) + ": section " + id_str(p.secid) + " is not defined (*SECTION_SOLID, *SECTION_SPH)");
       p.material = lookup(m_.material_index, p.mid);
       if (p.material == kNone && p.mid != 0 && !m_.refused("MAT", p.mid))
         d_.error(p.loc, "PART", "MID", "part " + id_str(p.id) + ": material " + id_str(p.mid) + " is not defined (*MAT_...)");
@@ -136,6 +160,55 @@ class Resolver {
         if (p.hourglass == kNone)
           d_.error(p.loc, "PART", "HGID", "part " + id_str(p.id) + ": hourglass " + id_str(p.hgid) + " is not defined (*HOURGLASS)");
       }
+    }
+  }
+
+  void resolve_particles() {
+    auto& s = m_.particles;
+    s.node.assign(s.size(), kNone);
+    s.part.assign(s.size(), kNone);
+    // The element each node belongs to, to find particles on element nodes (their mass and
+    // forces would be counted twice).
+    std::vector<Index> element_of(s.size() > 0 ? m_.nodes.size() : 0, kNone);
+    for (std::size_t e = 0; e < m_.hexes.size() && !element_of.empty(); ++e)
+      for (Index n : m_.hexes.node[e])
+        if (n != kNone) element_of[static_cast<std::size_t>(n)] = static_cast<Index>(e);
+    Limited bad_node(d_, "ELEMENT_SPH", "NID"), shared(d_, "ELEMENT_SPH", "NID"), bad_part(d_, "ELEMENT_SPH", "PID"),
+        solid_part(d_, "ELEMENT_SPH", "PID");
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const std::string what = "particle " + id_str(s.node_id[i]);
+      s.node[i] = m_.nodes.find(s.node_id[i]);
+      if (s.node[i] == kNone) {
+        bad_node.error(s.loc[i], what + ": node " + id_str(s.node_id[i]) + " is not defined (*NODE)");
+      } else if (const Index e = element_of[static_cast<std::size_t>(s.node[i])]; e != kNone) {
+        shared.error(s.loc[i], what + ": node " + id_str(s.node_id[i]) + " is also a node of solid element " +
+                                   id_str(m_.hexes.id[static_cast<std::size_t>(e)]) +
+                                   "; a particle's node belongs to no element");
+      }
+      s.part[i] = lookup(m_.part_index, s.part_id[i]);
+      if (s.part[i] == kNone) {
+        if (!m_.refused("PART", s.part_id[i]))
+          bad_part.error(s.loc[i], what + ": part " + id_str(s.part_id[i]) + " is not defined (*PART)");
+        continue;
+      }
+      const Part& p = m_.parts[static_cast<std::size_t>(s.part[i])];
+      if (p.section != kNone)
+        solid_part.error(s.loc[i], what + ": part " + id_str(p.id) + " has the solid section " + id_str(p.secid) +
+                                       " (*SECTION_SOLID); a particle's part needs a *SECTION_SPH");
+    }
+  }
+
+  // A part's section decides what it holds: hexahedra for *SECTION_SOLID, particles for
+  // *SECTION_SPH (particles are checked in resolve_particles).
+  void check_element_parts() {
+    const auto& h = m_.hexes;
+    Limited bad(d_, "ELEMENT_SOLID", "PID");
+    for (std::size_t e = 0; e < h.size(); ++e) {
+      if (h.part[e] == kNone) continue;
+      const Part& p = m_.parts[static_cast<std::size_t>(h.part[e])];
+      if (p.is_sph())
+        bad.error(h.loc[e], "element " + id_str(h.id[e]) + ": part " + id_str(p.id) + " has the SPH section " +
+                                id_str(p.secid) + " (*SECTION_SPH); a solid element's part needs a *SECTION_SOLID");
     }
   }
 
@@ -209,11 +282,15 @@ class Resolver {
     }
   }
 
+  // The nodes of a part: those of its elements, or its particles'.
   void nodes_of_part(Index part, std::vector<char>& mark) {
     for (std::size_t e = 0; e < m_.hexes.size(); ++e)
       if (m_.hexes.part[e] == part)
         for (Index n : m_.hexes.node[e])
           if (n != kNone) mark[static_cast<std::size_t>(n)] = 1;
+    const auto& s = m_.particles;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (s.part[i] == part && s.node[i] != kNone) mark[static_cast<std::size_t>(s.node[i])] = 1;
   }
 
   void resolve_initial_velocities() {
@@ -273,6 +350,13 @@ class Resolver {
     output_curve(o.nodout, "DATABASE_NODOUT", "LCUR");
     output_curve(o.elout, "DATABASE_ELOUT", "LCUR");
     output_curve(o.spcforc, "DATABASE_SPCFORC", "LCUR");
+    output_curve(o.sphout, "DATABASE_SPHOUT", "LCUR");
+    auto& sph = m_.control_sph;
+    if (sph.given && sph.boxid > 0) {
+      sph.box = lookup(m_.box_index, sph.boxid);
+      if (sph.box == kNone && !m_.refused("DEFINE_BOX", sph.boxid))
+        d_.error(sph.loc, "CONTROL_SPH", "BOXID", "box " + id_str(sph.boxid) + " is not defined (*DEFINE_BOX)");
+    }
     std::vector<Index> nodes;
     for (const auto& r : o.history_node)
       if (target_nodes(r.target, r.is_set, r.loc, r.is_set ? "DATABASE_HISTORY_NODE_SET" : "DATABASE_HISTORY_NODE", "ID", nodes))
@@ -289,6 +373,29 @@ class Resolver {
         Index e = lookup(m_.hex_index, r.target);
         if (e == kNone) d_.error(r.loc, "DATABASE_HISTORY_SOLID", "ID", "solid element " + id_str(r.target) + " is not defined (*ELEMENT_SOLID)");
         else o.history_solids.push_back(e);
+      }
+    }
+    resolve_history_particles();
+  }
+
+  // *DATABASE_HISTORY_SPH ids and _SPH_SET node sets: nodes first (a missing node or set is
+  // reported as for *DATABASE_HISTORY_NODE), then each node must be a particle.
+  void resolve_history_particles() {
+    auto& o = m_.outputs;
+    std::vector<Index> nodes;
+    Limited not_particle(d_, "DATABASE_HISTORY_SPH", "ID");
+    for (const auto& r : o.history_sph) {
+      const std::string kw = r.is_set ? "DATABASE_HISTORY_SPH_SET" : "DATABASE_HISTORY_SPH";
+      if (!target_nodes(r.target, r.is_set, r.loc, kw, "ID", nodes)) continue;
+      for (Index n : nodes) {
+        const DeckId id = m_.nodes.id[static_cast<std::size_t>(n)];
+        const Index p = lookup(m_.particle_index, id);
+        if (p == kNone)
+          not_particle.error(r.loc, (r.is_set ? "node set " + id_str(r.target) + ": " : std::string()) + "node " +
+                                        id_str(id) + " is not an SPH particle (*ELEMENT_SPH)",
+                             kw);
+        else
+          o.history_particles.push_back(p);
       }
     }
   }

@@ -43,12 +43,30 @@ ModelSummary summarize(const Model& m) {
     if (s.smallest.element == kNone || dt < s.smallest.dt)
       s.smallest = {static_cast<Index>(e), dt, len, c, g.centroid};
   }
-  // Distinct nodes per part (a node shared by two parts counts in each).
+  // Particles: the mass as given, or the volume times the material's density (*ELEMENT_SPH's
+  // MASS < 0 or _VOLUME). The smallest time step above is the elements' alone.
+  const auto& sph = m.particles;
+  for (std::size_t i = 0; i < sph.size(); ++i) {
+    const auto p = static_cast<std::size_t>(sph.part[i]);
+    const double rho = m.materials[static_cast<std::size_t>(m.parts[p].material)].density();
+    const double mass = sph.is_volume[i] ? sph.mass[i] * rho : sph.mass[i];
+    const auto n = static_cast<std::size_t>(sph.node[i]);
+    auto& ps = s.parts[p];
+    ++ps.particles;
+    ps.volume += sph.is_volume[i] ? sph.mass[i] : sph.mass[i] / rho;
+    ps.mass += mass;
+    ps.centre[0] += mass * m.nodes.x[n];
+    ps.centre[1] += mass * m.nodes.y[n];
+    ps.centre[2] += mass * m.nodes.z[n];
+  }
+  // Distinct nodes per part (a node shared by two parts counts in each); a particle is a node.
   std::vector<std::uint64_t> pairs;
-  pairs.reserve(8 * h.size());
+  pairs.reserve(8 * h.size() + sph.size());
   for (std::size_t e = 0; e < h.size(); ++e)
     for (Index n : h.node[e])
       pairs.push_back(static_cast<std::uint64_t>(h.part[e]) << 32 | static_cast<std::uint32_t>(n));
+  for (std::size_t i = 0; i < sph.size(); ++i)
+    pairs.push_back(static_cast<std::uint64_t>(sph.part[i]) << 32 | static_cast<std::uint32_t>(sph.node[i]));
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   for (std::uint64_t pn : pairs) ++s.parts[static_cast<std::size_t>(pn >> 32)].nodes;

@@ -10,7 +10,7 @@ namespace crater::model {
 
 struct PartSummary {
   Index part = kNone;
-  std::size_t nodes = 0, hexes = 0, particles = 0;  // nodes: distinct nodes of the part's elements
+  std::size_t nodes = 0, hexes = 0, particles = 0;  // nodes: distinct nodes of the part's elements and particles
   double volume = 0, mass = 0;
   std::array<double, 3> centre{};
 };
@@ -29,7 +29,8 @@ struct ModelSummary {
   TimestepEstimate smallest;
 };
 
-// Needs a resolved model without errors (every element of a built formulation).
+// Needs a resolved model without errors (every element of a built formulation, every particle
+// on a node of an SPH part).
 ModelSummary summarize(const Model& model);
 
 }  // namespace crater::model

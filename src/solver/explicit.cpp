@@ -39,7 +39,7 @@ double ordered_sum(const std::vector<double>& v) {
 }
 
 ExplicitSolver::ExplicitSolver(const model::Model& m, State& s, OrderKind order)
-    : m_(m), s_(s), setup_(build(m, s, order)) {
+    : m_(m), s_(s), setup_(build(m, s, order)), sph_(m, setup_) {
   x0_ = s.nodes.x;
   y0_ = s.nodes.y;
   z0_ = s.nodes.z;
@@ -63,6 +63,36 @@ std::string ExplicitSolver::element_where(std::size_t e) const {
   std::snprintf(buf, sizeof buf, "element %lld (part %lld) at (%.6g, %.6g, %.6g)",
                 static_cast<long long>(m_.hexes.id[me]), static_cast<long long>(m_.hexes.part_id[me]), c[0], c[1], c[2]);
   return buf;
+}
+
+std::string ExplicitSolver::particle_where(std::size_t k) const {
+  const auto i = static_cast<std::size_t>(s_.particles.node[k]);
+  const auto mp = static_cast<std::size_t>(setup_.order.model_of_particle[k]);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "particle %lld (part %lld) at (%.6g, %.6g, %.6g)",
+                static_cast<long long>(m_.particles.node_id[mp]), static_cast<long long>(m_.particles.part_id[mp]),
+                s_.nodes.x[i], s_.nodes.y[i], s_.nodes.z[i]);
+  return buf;
+}
+
+void ExplicitSolver::deactivate(std::size_t k) {
+  auto& p = s_.particles;
+  auto& nd = s_.nodes;
+  auto& en = s_.energy;
+  const auto i = static_cast<std::size_t>(p.node[k]);
+  p.active[k] = 0;
+  p.force[3 * k] = p.force[3 * k + 1] = p.force[3 * k + 2] = 0;
+  en.eroded_internal += p.internal_energy[k];
+  en.internal -= p.internal_energy[k];
+  // The particle's node leaves with it, carrying its mass, momentum and kinetic energy.
+  const double m = nd.mass[i];
+  en.eroded_mass += m;
+  en.eroded_kinetic += 0.5 * m * (nd.vx[i] * nd.vx[i] + nd.vy[i] * nd.vy[i] + nd.vz[i] * nd.vz[i]);
+  en.eroded_momentum[0] += m * nd.vx[i];
+  en.eroded_momentum[1] += m * nd.vy[i];
+  en.eroded_momentum[2] += m * nd.vz[i];
+  nd.mass[i] = 0;
+  nd.active[i] = 0;
 }
 
 void ExplicitSolver::erode(std::size_t e) {
@@ -127,15 +157,34 @@ void ExplicitSolver::element_pass(double dt, Termination& t) {
       for (int k = 0; k < 24; ++k) h.force[24 * e + static_cast<std::size_t>(k)] = 0;
     }
   times_.energy += since(t0);
+  if (!sph_.empty()) {
+    t0 = Clock::now();
+    const auto srep = sph_.pass(setup_.parts, s_, dt, s_.time);
+    times_.particles += since(t0);
+    s_.energy.internal += ordered_sum(s_.particles.de_internal);
+    for (const auto& [k, why] : srep.deactivated) {
+      ++deactivations_[why];
+      deactivate(k);
+    }
+    if (srep.overfull >= 0) {
+      t = {"neighbours", false,
+           particle_where(static_cast<std::size_t>(srep.overfull)) + " has " + std::to_string(srep.count) +
+               " neighbours, more than NMNEIGH = " + std::to_string(m_.control_sph.nmneigh) +
+               " (*CONTROL_SPH) at time " + std::to_string(s_.time) + ", cycle " + std::to_string(s_.cycle) +
+               ": raise NMNEIGH, or look for particles crowding together"};
+      return;
+    }
+  }
   t0 = Clock::now();
   assemble(setup_, s_);
+  sph_.scatter(s_);
   times_.assembly += since(t0);
 }
 
 double ExplicitSolver::stable_dt() const {
   double dt = INFINITY;
   for (double d : s_.hexes.dt) dt = std::min(dt, d);
-  return dt;
+  return std::min(dt, sph_.stable_dt(s_));
 }
 
 void ExplicitSolver::update_nodes(double dt_avg, double dt_next) {
@@ -279,26 +328,43 @@ Termination ExplicitSolver::run(StepObserver& obs, bool resume) {
     if (s.cycle == 0) s.dt_first = dt;
     const double dt_min = tc.dtmin * s.dt_first;
     if (tc.dtmin > 0 && dt < dt_min) {
+      // Elements and particles by their steps, smallest first (ties: elements, then index).
       auto& h = s.hexes;
-      std::vector<std::size_t> order;
+      auto& p = s.particles;
+      struct Point {
+        double dt;
+        bool particle;
+        std::size_t index;
+      };
+      std::vector<Point> order;
       for (std::size_t e = 0; e < h.n; ++e)
-        if (!h.eroded[e]) order.push_back(e);
-      std::sort(order.begin(), order.end(), [&](auto a, auto b) { return h.dt[a] < h.dt[b]; });
+        if (!h.eroded[e]) order.push_back({h.dt[e], false, e});
+      for (std::size_t k = 0; k < p.n; ++k)
+        if (p.active[k] && std::isfinite(p.dt[k])) order.push_back({p.dt[k], true, k});
+      std::stable_sort(order.begin(), order.end(), [](const Point& a, const Point& b) { return a.dt < b.dt; });
       if (ts.erode == 1) {
-        for (auto e : order) {
-          if (ts.tssfac * h.dt[e] >= dt_min) break;
-          erode(e);
-          h.dt[e] = INFINITY;
-          for (int k = 0; k < 24; ++k) h.force[24 * e + static_cast<std::size_t>(k)] = 0;
+        for (const auto& q : order) {
+          if (ts.tssfac * q.dt >= dt_min) break;
+          if (q.particle) {
+            ++deactivations_["time step"];
+            deactivate(q.index);
+            p.dt[q.index] = INFINITY;
+            continue;
+          }
+          erode(q.index);
+          h.dt[q.index] = INFINITY;
+          for (int k = 0; k < 24; ++k) h.force[24 * q.index + static_cast<std::size_t>(k)] = 0;
         }
         assemble(setup_, s);
+        sph_.scatter(s);
         continue;
       }
       std::ostringstream msg;
       msg << "time step " << dt << " fell below DTMIN x the first step (" << dt_min << ") at time " << s.time
-          << ", cycle " << s.cycle << "; the smallest element steps:";
+          << ", cycle " << s.cycle << "; the smallest steps:";
       for (std::size_t k = 0; k < std::min<std::size_t>(10, order.size()); ++k)
-        msg << "\n    " << element_where(order[k]) << ": dt " << ts.tssfac * h.dt[order[k]];
+        msg << "\n    " << (order[k].particle ? particle_where(order[k].index) : element_where(order[k].index))
+            << ": dt " << ts.tssfac * order[k].dt;
       term = {"time step", false, msg.str()};
       break;
     }

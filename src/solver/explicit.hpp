@@ -3,12 +3,14 @@
 // internal forces, a = f/m, boundary conditions, v(n+1/2), x(n+1), new time step — with the
 // energy books and the run-health checks every step.
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "model/model.hpp"
 #include "solver/setup.hpp"
 #include "solver/state.hpp"
+#include "sph/sph_system.hpp"
 
 namespace crater::solver {
 
@@ -25,7 +27,7 @@ struct Termination {
 
 // Wall time by phase, for the table at the end of a run.
 struct PhaseTimes {
-  double elements = 0, assembly = 0, nodes = 0, boundaries = 0, energy = 0, output = 0;
+  double elements = 0, particles = 0, assembly = 0, nodes = 0, boundaries = 0, energy = 0, output = 0;
 };
 
 class ExplicitSolver {
@@ -34,6 +36,8 @@ class ExplicitSolver {
   // resume: the state was restored from a restart; go on from where it stood.
   Termination run(StepObserver& obs, bool resume = false);
   const Setup& setup() const { return setup_; }
+  const sph::SphSystem& sph() const { return sph_; }
+  const std::map<std::string, long>& deactivations() const { return deactivations_; }
   const PhaseTimes& times() const { return times_; }
   // Reaction forces of constrained and prescribed nodes at the last step.
   const std::vector<double>& reactions() const { return reaction_; }
@@ -44,20 +48,24 @@ class ExplicitSolver {
  private:
   void element_pass(double dt, Termination& t);
   void erode(std::size_t e);
+  void deactivate(std::size_t particle);
   double stable_dt() const;
   void update_nodes(double dt_avg, double dt_next);
   void move_nodes(double dt_next);
   void advance(Termination& term);
   std::string element_where(std::size_t e) const;
+  std::string particle_where(std::size_t k) const;
 
   const model::Model& m_;
   State& s_;
   Setup setup_;
+  sph::SphSystem sph_;
   PhaseTimes times_;
   std::vector<double> x0_, y0_, z0_;
   std::vector<double> reaction_;  // 3 per node
   std::vector<std::uint8_t> driven_;  // prescribed-motion directions per node (bits 1 x, 2 y, 4 z)
   std::vector<double> scratch_;
+  std::map<std::string, long> deactivations_;  // particles taken out of the computation, by reason
   std::vector<double> vold_;  // v(n-1/2) during the nodal update
 };
 

@@ -2,8 +2,11 @@
 
 #include <metis.h>
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
+
+#include "sph/spatial_order.hpp"
 
 namespace crater::solver {
 
@@ -18,10 +21,49 @@ Ordering Ordering::identity(std::size_t nodes, std::size_t elements) {
   return o;
 }
 
+namespace {
+
+void order_particles(const model::Model& m, Ordering& o) {
+  const std::size_t np = m.particles.size();
+  std::vector<double> x(np), y(np), z(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    const auto i = static_cast<std::size_t>(m.particles.node[p]);
+    x[p] = m.nodes.x[i], y[p] = m.nodes.y[i], z[p] = m.nodes.z[i];
+  }
+  const auto order = sph::morton_order(x.data(), y.data(), z.data(), np);
+  std::vector<model::Index> slots(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    o.model_of_particle[p] = order[p];
+    o.particle_of_model[static_cast<std::size_t>(order[p])] = static_cast<model::Index>(p);
+    slots[p] = o.node_of_model[static_cast<std::size_t>(m.particles.node[p])];
+  }
+  std::sort(slots.begin(), slots.end());
+  for (std::size_t p = 0; p < np; ++p) {
+    const auto mn = static_cast<std::size_t>(m.particles.node[static_cast<std::size_t>(order[p])]);
+    o.node_of_model[mn] = slots[p];
+    o.model_of_node[static_cast<std::size_t>(slots[p])] = static_cast<model::Index>(mn);
+  }
+}
+
+Ordering metis_ordering(const model::Model& m);
+
+}  // namespace
+
 Ordering make_ordering(const model::Model& m, OrderKind kind) {
+  Ordering o = kind == OrderKind::Deck || m.hexes.size() < 2 ? Ordering::identity(m.nodes.size(), m.hexes.size())
+                                                             : metis_ordering(m);
+  o.particle_of_model.resize(m.particles.size());
+  std::iota(o.particle_of_model.begin(), o.particle_of_model.end(), 0);
+  o.model_of_particle = o.particle_of_model;
+  if (kind == OrderKind::Metis) order_particles(m, o);
+  return o;
+}
+
+namespace {
+
+Ordering metis_ordering(const model::Model& m) {
   const std::size_t nn = m.nodes.size(), ne = m.hexes.size();
   Ordering o = Ordering::identity(nn, ne);
-  if (kind == OrderKind::Deck || ne < 2) return o;
   // Element graph: node -> elements, then each element's neighbours through its nodes.
   std::vector<idx_t> noff(nn + 1, 0), nel(8 * ne);
   for (std::size_t e = 0; e < ne; ++e)
@@ -72,5 +114,7 @@ Ordering make_ordering(const model::Model& m, OrderKind kind) {
   }
   return o;
 }
+
+}  // namespace
 
 }  // namespace crater::solver

@@ -5,6 +5,7 @@
 
 #include "fem/hex8_kinematics.hpp"
 #include "materials/material_type.hpp"
+#include "sph/particle_setup.hpp"
 
 namespace crater::solver {
 
@@ -142,7 +143,8 @@ Setup build(const model::Model& m, State& s, OrderKind order) {
     h.mass[e] = setup.parts[static_cast<std::size_t>(h.part[e])].material->reference_density() * k.volume;
     for (std::size_t a = 0; a < 8; ++a) nd.mass[static_cast<std::size_t>(h.conn[8 * e + a])] += h.mass[e] / 8;
   }
-  // Nodes of no element carry no mass and take no part in the motion.
+  sph::build_particles(m, setup, s);
+  // Nodes of no element or particle carry no mass and take no part in the motion.
   for (std::size_t i = 0; i < nd.n; ++i)
     if (nd.mass[i] <= 0) nd.active[i] = 0;
 

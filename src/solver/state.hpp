@@ -53,6 +53,27 @@ struct Hexes {
   std::vector<std::uint8_t> failed;
 };
 
+// SPH particles (sph/): each is a node of Nodes, which holds its position, velocity and mass;
+// what only a particle has lives here, in particle order (a spatial order, DESIGN.md).
+struct Particles {
+  std::size_t n = 0;
+  std::vector<std::int32_t> node;  // the particle's node
+  std::vector<std::int32_t> part;
+  std::vector<double> rho;         // density (continuity equation)
+  std::vector<double> h, h0;       // smoothing length; its initial value, which HMIN/HMAX scale
+  std::vector<double> stress;      // 6 per particle
+  std::vector<double> plastic_strain;
+  std::vector<double> history;
+  std::vector<std::size_t> history_offset;
+  std::vector<double> internal_energy;  // accumulated (stress work and artificial viscosity)
+  std::vector<std::uint8_t> active;     // 0 once deactivated (failure, MAXV, box, death)
+  // Written by the particle pass:
+  std::vector<double> sound_speed, dt, de_internal;
+  std::vector<double> force;            // 3 per particle
+  std::vector<std::int32_t> neighbours; // particles (and ghosts) inside the support
+  std::vector<std::uint8_t> failed;
+};
+
 // Node -> (element, local node) lists in element order: the gather that makes assembly
 // independent of the thread count.
 struct Adjacency {
@@ -83,6 +104,7 @@ struct State {
   double dt_first = 0;
   Nodes nodes;
   Hexes hexes;
+  Particles particles;
   Energies energy;
   double ratio_min = 1, ratio_max = 1;
 };

@@ -84,4 +84,19 @@ std::string cube_deck(const std::string& extra) {
          extra + "*END\n";
 }
 
+std::string sph_lattice(int n, int part, const std::string& mass, int first_id, double origin) {
+  std::string nodes = "*NODE\n", particles = "*ELEMENT_SPH\n";
+  char line[128];
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int id = first_id + i + n * j + n * n * k;
+        std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%.17g\n", id, origin + i, origin + j, origin + k);
+        nodes += line;
+        std::snprintf(line, sizeof line, "%d,%d,%s\n", id, part, mass.c_str());
+        particles += line;
+      }
+  return nodes + particles;
+}
+
 }  // namespace crater::test

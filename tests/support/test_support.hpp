@@ -48,4 +48,9 @@ std::string cube_nodes();
 // before *END.
 std::string cube_deck(const std::string& extra = "");
 
+// An n x n x n lattice of SPH particles 1 mm apart, corner at `origin` (mm): the *NODE and
+// *ELEMENT_SPH blocks, node (= particle) id first_id + i + n j + n^2 k at origin + (i, j, k),
+// all in `part` with MASS `mass` as written (a negative one is a volume).
+std::string sph_lattice(int n, int part = 1, const std::string& mass = "7.85e-6", int first_id = 1, double origin = 0.0);
+
 }  // namespace crater::test

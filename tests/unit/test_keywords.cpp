@@ -405,7 +405,7 @@ TEST(KeywordPart, ReferencesAndRefusedOptions) {
   EXPECT_EQ(r.messages,
             "deck.k:26: error: *PART: field GRAV: GRAV = 1 is not built in crater yet (gravity initialisation of "
             "solids needs *LOAD_DENSITY_DEPTH); supported: 0\n"
-            "deck.k:24: error: *PART: field SECID: part 2: section 7 is not defined (*SECTION_SOLID)\n"
+            "deck.k:24: error: *PART: field SECID: part 2: section 7 is not defined (*SECTION_SOLID, *SECTION_SPH)\n"
             "deck.k:24: error: *PART: field MID: part 2: material 9 is not defined (*MAT_...)\n"
             "deck.k:24: error: *PART: field EOSID: part 2: equation of state 4 is not defined (*EOS_...)\n"
             "deck.k:24: error: *PART: field HGID: part 2: hourglass 6 is not defined (*HOURGLASS)\n");

@@ -39,7 +39,7 @@ TEST(Resolve, MissingReferencesAreAllReported) {
                                "*INITIAL_VELOCITY_GENERATION\n4,2,0,1\n0,0,0,1,0,0\n*DATABASE_HISTORY_SOLID\n77\n"
                                "*CONTROL_TIMESTEP\n0,0.9,0,0,0,3\n*DATABASE_GLSTAT\n1e-3,1,8\n"));
   EXPECT_EQ(r.messages,
-            "deck.k:24: error: *PART: field SECID: part 2: section 5 is not defined (*SECTION_SOLID)\n"
+            "deck.k:24: error: *PART: field SECID: part 2: section 5 is not defined (*SECTION_SOLID, *SECTION_SPH)\n"
             "deck.k:24: error: *PART: field MID: part 2: material 6 is not defined (*MAT_...)\n"
             "deck.k:24: error: *PART: field HGID: part 2: hourglass 4 is not defined (*HOURGLASS)\n"
             "deck.k:27: error: *SET_PART_LIST: field ID: set 1: part 3 is not defined\n"

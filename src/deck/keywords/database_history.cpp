@@ -1,5 +1,6 @@
-// *DATABASE_HISTORY_NODE / _SOLID (ids, eight to a card) and their _SET forms (set ids).
-// With the _ID option each card is one id and a heading instead.
+// *DATABASE_HISTORY_NODE / _SOLID / _SPH (ids, eight to a card) and their _SET forms (set ids;
+// _SPH_SET takes *SET_NODE sets, as the manual says: a particle's id is its node's id). With
+// the _ID option (NODE and SOLID) each card is one id and a heading instead.
 #include "deck/keyword.hpp"
 #include "model/model.hpp"
 
@@ -15,8 +16,12 @@ const CardSpec kIdHeading{"id card",
                           {{.name = "ID", .type = FieldType::Integer, .flags = Required, .range = above(0)},
                            {.name = "HEADING", .type = FieldType::Text, .width = 70}}};
 
-void read(KeywordContext& ctx, bool solid, bool is_set) {
-  auto& list = solid ? ctx.model.outputs.history_solid : ctx.model.outputs.history_node;
+// Which list of Outputs a keyword's ids go to.
+using model::Outputs;
+using Requests = std::vector<model::HistoryRequest> Outputs::*;
+
+void read(KeywordContext& ctx, Requests requests, bool is_set) {
+  auto& list = ctx.model.outputs.*requests;
   Card c;
   if (ctx.option_id) {
     while (ctx.read(kIdHeading, c, true))
@@ -31,9 +36,11 @@ void read(KeywordContext& ctx, bool solid, bool is_set) {
 
 }  // namespace
 
-CRATER_KEYWORD("DATABASE_HISTORY_NODE", "nodes written to nodout", [](KeywordContext& c) { read(c, false, false); }, OptIdManual)
-CRATER_KEYWORD("DATABASE_HISTORY_NODE_SET", "node sets written to nodout", [](KeywordContext& c) { read(c, false, true); }, OptIdManual)
-CRATER_KEYWORD("DATABASE_HISTORY_SOLID", "solid elements written to elout", [](KeywordContext& c) { read(c, true, false); }, OptIdManual)
-CRATER_KEYWORD("DATABASE_HISTORY_SOLID_SET", "solid sets (*SET_SOLID) written to elout", [](KeywordContext& c) { read(c, true, true); }, OptIdManual)
+CRATER_KEYWORD("DATABASE_HISTORY_NODE", "nodes written to nodout", [](KeywordContext& c) { read(c, &Outputs::history_node, false); }, OptIdManual)
+CRATER_KEYWORD("DATABASE_HISTORY_NODE_SET", "node sets written to nodout", [](KeywordContext& c) { read(c, &Outputs::history_node, true); }, OptIdManual)
+CRATER_KEYWORD("DATABASE_HISTORY_SOLID", "solid elements written to elout", [](KeywordContext& c) { read(c, &Outputs::history_solid, false); }, OptIdManual)
+CRATER_KEYWORD("DATABASE_HISTORY_SOLID_SET", "solid sets (*SET_SOLID) written to elout", [](KeywordContext& c) { read(c, &Outputs::history_solid, true); }, OptIdManual)
+CRATER_KEYWORD("DATABASE_HISTORY_SPH", "SPH particles written to sphout", [](KeywordContext& c) { read(c, &Outputs::history_sph, false); })
+CRATER_KEYWORD("DATABASE_HISTORY_SPH_SET", "node sets (*SET_NODE) of SPH particles written to sphout", [](KeywordContext& c) { read(c, &Outputs::history_sph, true); })
 
 }  // namespace crater::deck

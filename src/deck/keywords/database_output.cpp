@@ -1,5 +1,5 @@
 // Output requests: *DATABASE_BINARY_D3PLOT (states) and the ASCII databases GLSTAT, MATSUM,
-// NODOUT, ELOUT, SPCFORC (crater writes them as CSV). Each has an interval DT and a curve
+// NODOUT, ELOUT, SPCFORC, SPHOUT (crater writes them as CSV). Each has an interval DT and a curve
 // that can replace it.
 #include "deck/keyword.hpp"
 #include "model/model.hpp"
@@ -42,6 +42,7 @@ model::OutputInterval& target(model::Model& m, const std::string& name) {
   if (name == "DATABASE_MATSUM") return o.matsum;
   if (name == "DATABASE_NODOUT") return o.nodout;
   if (name == "DATABASE_ELOUT") return o.elout;
+  if (name == "DATABASE_SPHOUT") return o.sphout;
   return o.spcforc;
 }
 
@@ -101,5 +102,6 @@ CRATER_KEYWORD("DATABASE_MATSUM", "energies and momenta by part every DT (matsum
 CRATER_KEYWORD("DATABASE_NODOUT", "history-node output every DT (nodout.csv)", read_ascii)
 CRATER_KEYWORD("DATABASE_ELOUT", "history-solid output every DT (elout.csv)", read_ascii)
 CRATER_KEYWORD("DATABASE_SPCFORC", "reaction forces every DT (spcforc.csv)", read_ascii)
+CRATER_KEYWORD("DATABASE_SPHOUT", "history-SPH output every DT (sphout.csv)", read_ascii)
 
 }  // namespace crater::deck

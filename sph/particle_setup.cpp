@@ -1,0 +1,72 @@
+#include "sph/particle_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sph/neighbours.hpp"
+
+namespace crater::sph {
+
+void build_particles(const model::Model& m, const solver::Setup& setup, solver::State& s) {
+  auto& p = s.particles;
+  auto& nd = s.nodes;
+  const auto& o = setup.order;
+  p.n = m.particles.size();
+  p.node.resize(p.n);
+  p.part.resize(p.n);
+  p.history_offset.resize(p.n);
+  std::vector<double> mass(p.n);
+  std::size_t hist = 0;
+  for (std::size_t k = 0; k < p.n; ++k) {
+    const auto mp = static_cast<std::size_t>(o.model_of_particle[k]);
+    p.node[k] = setup.node(m.particles.node[mp]);
+    p.part[k] = m.particles.part[mp];
+    const auto& ps = setup.parts[static_cast<std::size_t>(p.part[k])];
+    const double rho0 = ps.material->reference_density();
+    mass[k] = m.particles.is_volume[mp] ? std::fabs(m.particles.mass[mp]) * rho0 : m.particles.mass[mp];
+    p.history_offset[k] = hist;
+    hist += ps.history;
+  }
+  p.history.assign(hist, 0.0);
+  p.rho.resize(p.n);
+  for (std::size_t k = 0; k < p.n; ++k) {
+    p.rho[k] = setup.parts[static_cast<std::size_t>(p.part[k])].material->reference_density();
+    nd.mass[static_cast<std::size_t>(p.node[k])] += mass[k];
+    nd.active[static_cast<std::size_t>(p.node[k])] = mass[k] > 0;
+  }
+  // Initial smoothing length, per part as LS-DYNA computes it: CSLH x the largest distance
+  // from a particle to its nearest neighbour of the same part.
+  std::vector<double> x(p.n), y(p.n), z(p.n);
+  for (std::size_t k = 0; k < p.n; ++k) {
+    const auto i = static_cast<std::size_t>(p.node[k]);
+    x[k] = nd.x[i], y[k] = nd.y[i], z[k] = nd.z[i];
+  }
+  const auto nearest = nearest_distances(x.data(), y.data(), z.data(), p.part.data(), p.n);
+  std::vector<double> spacing(m.parts.size(), 0.0);
+  for (std::size_t k = 0; k < p.n; ++k)
+    if (std::isfinite(nearest[k])) {
+      auto& sp = spacing[static_cast<std::size_t>(p.part[k])];
+      sp = std::max(sp, nearest[k]);
+    }
+  p.h.resize(p.n);
+  for (std::size_t k = 0; k < p.n; ++k) {
+    const auto& part = m.parts[static_cast<std::size_t>(p.part[k])];
+    const auto& sec = m.sph_sections[static_cast<std::size_t>(part.sph_section)];
+    double h = sec.sphini > 0 ? sec.sphini : sec.cslh * spacing[static_cast<std::size_t>(p.part[k])];
+    if (!(h > 0)) {
+      // A part of one particle has no spacing: its volume stands in for it.
+      h = sec.cslh * std::cbrt(mass[k] / p.rho[k]);
+    }
+    p.h[k] = h;
+  }
+  p.h0 = p.h;
+  p.stress.assign(6 * p.n, 0.0);
+  for (auto* v : {&p.plastic_strain, &p.internal_energy, &p.sound_speed, &p.dt, &p.de_internal}) v->assign(p.n, 0.0);
+  p.force.assign(3 * p.n, 0.0);
+  p.neighbours.assign(p.n, 0);
+  p.active.assign(p.n, 1);
+  p.failed.assign(p.n, 0);
+}
+
+}  // namespace crater::sph

@@ -1,0 +1,13 @@
+#pragma once
+// From *ELEMENT_SPH to the particle state: masses (MASS, or volume x density), the initial
+// density, LS-DYNA's initial smoothing length (CSLH x the largest nearest-neighbour distance
+// in the part, or SPHINI) and the particles' share of the node store.
+#include "model/model.hpp"
+#include "solver/setup.hpp"
+#include "solver/state.hpp"
+
+namespace crater::sph {
+
+void build_particles(const model::Model& m, const solver::Setup& setup, solver::State& s);
+
+}  // namespace crater::sph

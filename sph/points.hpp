@@ -1,0 +1,29 @@
+#pragma once
+// The fields the SPH operators read for every point of a neighbour loop: the real particles
+// (gathered from the node store and the particle state each pass) followed by the symmetry
+// ghosts. Structure of arrays, one vector per named field.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace crater::sph {
+
+struct Points {
+  std::size_t n = 0;      // real particles and ghosts
+  std::size_t n_real = 0;
+  std::vector<double> x, y, z, vx, vy, vz;
+  std::vector<double> h, rho, mass, c;
+  std::vector<double> stress;  // 6 per point, Voigt (xx, yy, zz, xy, yz, zx)
+  std::vector<double> minv;    // 9 per point: the inverse of the renormalisation moment M
+  std::vector<std::uint8_t> active;  // takes part in the sums
+
+  void resize(std::size_t count) {
+    n = count;
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &h, &rho, &mass, &c}) v->resize(count);
+    stress.resize(6 * count);
+    minv.resize(9 * count);
+    active.resize(count);
+  }
+};
+
+}  // namespace crater::sph

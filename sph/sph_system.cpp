@@ -1,0 +1,462 @@
+#include "sph/sph_system.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "materials/material_model.hpp"
+#include "sph/kernel.hpp"
+
+namespace crater::sph {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool renormalized(Form f) { return f == Form::Renormalized || f == Form::SymmetricRenormalized; }
+// FORM 0 and 1 take each particle's own h in its kernel (LS-DYNA's default, the rock study's
+// formulas I and III); FORM 2 and 3 one symmetric kernel of the pair's mean h (II and IV).
+bool own_h(Form f) { return f == Form::Standard || f == Form::Renormalized; }
+
+// The corrected gradient B g = M^-T g, with minv = M^-1 row-major.
+inline void correct(const double* minv, const double g[3], double out[3]) {
+  for (int b = 0; b < 3; ++b) out[b] = minv[b] * g[0] + minv[3 + b] * g[1] + minv[6 + b] * g[2];
+}
+
+// t . g for a symmetric tensor t in Voigt order.
+inline void apply(const double* t, const double g[3], double out[3]) {
+  out[0] = t[0] * g[0] + t[3] * g[1] + t[5] * g[2];
+  out[1] = t[3] * g[0] + t[1] * g[1] + t[4] * g[2];
+  out[2] = t[5] * g[0] + t[4] * g[1] + t[2] * g[2];
+}
+
+bool invert(const double m[3][3], double* out) {
+  const double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1], c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2],
+               c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
+  const double det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
+  // M is about I for a particle with a full support and loses rank with its neighbours; a
+  // particle left with too few of them keeps the plain gradient.
+  if (!(std::fabs(det) > 1e-3)) return false;
+  const double inv = 1 / det;
+  out[0] = c00 * inv;
+  out[1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * inv;
+  out[2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * inv;
+  out[3] = c01 * inv;
+  out[4] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * inv;
+  out[5] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * inv;
+  out[6] = c02 * inv;
+  out[7] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * inv;
+  out[8] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * inv;
+  return true;
+}
+
+constexpr double kIdentity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+}  // namespace
+
+SphSystem::SphSystem(const model::Model& m, const solver::Setup& setup) : n_(m.particles.size()) {
+  const auto& c = m.control_sph;
+  form_ = static_cast<Form>(c.form);
+  deriv_ = c.deriv;
+  ierod_ = c.ierod;
+  ncbs_ = std::max(1, c.ncbs);
+  nmneigh_ = c.nmneigh > 0 ? c.nmneigh : 150;
+  maxv_ = c.maxv;
+  death_ = c.death;
+  start_ = c.start;
+  if (c.box != model::kNone) box_ = &m.boxes[static_cast<std::size_t>(c.box)];
+  for (std::size_t k = 0; k < m.parts.size(); ++k) {
+    const auto& part = m.parts[k];
+    SphPartSetup ps;
+    if (part.is_sph()) {
+      const auto& sec = m.sph_sections[static_cast<std::size_t>(part.sph_section)];
+      ps.sph = true;
+      ps.hmin = sec.hmin;
+      ps.hmax = sec.hmax;
+      ps.start = sec.start;
+      ps.death = sec.death;
+    }
+    ps.alpha = setup.parts[k].q2;
+    ps.beta = setup.parts[k].q1;
+    part_.push_back(ps);
+  }
+  for (const auto& pl : m.sph_symmetry_planes) {
+    SymmetryPlane sp;
+    double len = 0;
+    for (int d = 0; d < 3; ++d) len += (pl.head[d] - pl.tail[d]) * (pl.head[d] - pl.tail[d]);
+    len = std::sqrt(len);
+    for (int d = 0; d < 3; ++d) {
+      sp.origin[static_cast<std::size_t>(d)] = pl.tail[static_cast<std::size_t>(d)];
+      sp.normal[static_cast<std::size_t>(d)] = (pl.head[static_cast<std::size_t>(d)] - pl.tail[static_cast<std::size_t>(d)]) / len;
+    }
+    ghosts_.planes.push_back(sp);
+  }
+}
+
+void SphSystem::gather(const solver::State& s, double t) {
+  const auto& p = s.particles;
+  const auto& nd = s.nodes;
+  if (pts_.n < n_) pts_.resize(n_);
+  pts_.n_real = n_;
+  const long n = static_cast<long>(n_);
+#pragma omp parallel for schedule(static)
+  for (long lk = 0; lk < n; ++lk) {
+    const auto k = static_cast<std::size_t>(lk);
+    const auto i = static_cast<std::size_t>(p.node[k]);
+    pts_.x[k] = nd.x[i], pts_.y[k] = nd.y[i], pts_.z[k] = nd.z[i];
+    pts_.vx[k] = nd.vx[i], pts_.vy[k] = nd.vy[i], pts_.vz[k] = nd.vz[i];
+    pts_.h[k] = p.h[k];
+    pts_.rho[k] = p.rho[k];
+    pts_.mass[k] = nd.mass[i];
+    pts_.c[k] = p.sound_speed[k];
+    for (int q = 0; q < 6; ++q) pts_.stress[6 * k + static_cast<std::size_t>(q)] = p.stress[6 * k + static_cast<std::size_t>(q)];
+    const auto& ps = part_[static_cast<std::size_t>(p.part[k])];
+    pts_.active[k] = p.active[k] && t >= start_ && t >= ps.start;
+  }
+}
+
+bool SphSystem::list_expired(const solver::State& s) const {
+  return since_build_ < 0 || since_build_ >= ncbs_ || skin_used(s);
+}
+
+bool SphSystem::skin_used(const solver::State& s) const {
+  // A pair outside the list was at least skin beyond its support at the rebuild: it stays
+  // outside while 2 (largest displacement) + 2 (largest growth of h) <= skin.
+  const auto& p = s.particles;
+  double d2 = 0, dh = 0;
+  for (std::size_t k = 0; k < n_; ++k) {
+    if (!pts_.active[k]) continue;
+    const double dx = pts_.x[k] - ref_x_[3 * k], dy = pts_.y[k] - ref_x_[3 * k + 1], dz = pts_.z[k] - ref_x_[3 * k + 2];
+    d2 = std::max(d2, dx * dx + dy * dy + dz * dz);
+    dh = std::max(dh, p.h[k] - ref_h_[k]);
+  }
+  return 2 * std::sqrt(d2) + 2 * dh > skin_;
+}
+
+void SphSystem::rebuild(const solver::State& s) {
+  const auto t0 = Clock::now();
+  const auto& p = s.particles;
+  double hmax = 0, hmin = INFINITY;
+  for (std::size_t k = 0; k < n_; ++k)
+    if (pts_.active[k]) hmax = std::max(hmax, pts_.h[k]), hmin = std::min(hmin, pts_.h[k]);
+  if (!(hmax > 0)) hmax = hmin = 1;
+  if (skin_ == 0) skin_ = 0.1 * hmin;
+  // Ghosts of every point within reach of a real particle across a plane.
+  ghosts_.generate(pts_, kSupport * hmax + skin_);
+  // Own-h forms reach max(h_i, h_j), not the mean the list is built on: widen by the spread.
+  const double extra = own_h(form_) ? hmax - hmin : 0.0;
+  PointCloud cloud{pts_.x.data(), pts_.y.data(), pts_.z.data(), pts_.h.data(), pts_.active.data(), pts_.n, n_};
+  build_neighbours(cloud, skin_ + extra, list_);
+  ref_x_.resize(3 * n_);
+  ref_h_.resize(n_);
+  for (std::size_t k = 0; k < n_; ++k) {
+    ref_x_[3 * k] = pts_.x[k], ref_x_[3 * k + 1] = pts_.y[k], ref_x_[3 * k + 2] = pts_.z[k];
+    ref_h_[k] = p.h[k];
+  }
+  since_build_ = 0;
+  ++rebuilds_;
+  search_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+SphPassReport SphSystem::pass(const std::vector<solver::PartSetup>& parts, solver::State& s, double dt, double t) {
+  SphPassReport rep;
+  if (n_ == 0) return rep;
+  gather(s, t);
+  screen(s, t, rep);
+  if (list_expired(s)) rebuild(s);
+  else ghosts_.refresh(pts_);
+  ++since_build_;
+  kinematics(parts, s, dt);
+  // A particle whose material failed leaves before it exerts a force (IEROD = 1).
+  if (ierod_ == 1)
+    for (std::size_t k = 0; k < n_; ++k)
+      if (pts_.active[k] && s.particles.failed[k]) {
+        pts_.active[k] = 0;
+        rep.deactivated.emplace_back(k, "failure");
+      }
+  ghosts_.refresh(pts_);
+  // h may have grown in the kinematics: the forces need a list that still covers it.
+  if (skin_used(s)) rebuild(s);
+  forces(s, dt);
+  auto& p = s.particles;
+  for (std::size_t k = 0; k < n_; ++k)
+    if (pts_.active[k] && p.neighbours[k] > nmneigh_) {
+      rep.overfull = static_cast<long>(k);
+      rep.count = p.neighbours[k];
+      break;
+    }
+  return rep;
+}
+
+void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::State& s, double dt) {
+  auto& p = s.particles;
+  const bool renorm = renormalized(form_), own = own_h(form_);
+  const long n = static_cast<long>(n_);
+  const double* X = pts_.x.data();
+  const double* Y = pts_.y.data();
+  const double* Z = pts_.z.data();
+  const double* VX = pts_.vx.data();
+  const double* VY = pts_.vy.data();
+  const double* VZ = pts_.vz.data();
+  const double* H = pts_.h.data();
+  const double* MS = pts_.mass.data();
+  const std::uint8_t* A = pts_.active.data();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (long li = 0; li < n; ++li) {
+    const auto i = static_cast<std::size_t>(li);
+    p.de_internal[i] = 0;
+    if (!pts_.active[i]) {
+      p.neighbours[i] = 0;
+      p.dt[i] = INFINITY;
+      for (int q = 0; q < 9; ++q) pts_.minv[9 * i + static_cast<std::size_t>(q)] = kIdentity[q];
+      continue;
+    }
+    const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i];
+    const double inv_rho = 1 / p.rho[i];
+    double l[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, mm[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    int count = 0;
+    for (auto q = list_.offset[i]; q < list_.offset[i + 1]; ++q) {
+      const auto j = static_cast<std::size_t>(list_.index[static_cast<std::size_t>(q)]);
+      if (!A[j]) continue;
+      const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double hk = own ? hi : 0.5 * (hi + H[j]);
+      if (r2 >= kSupport * kSupport * hk * hk) continue;
+      ++count;
+      const double f = kernel_gradient_factor(std::sqrt(r2), hk) * MS[j] * inv_rho;
+      const double g[3] = {f * dx, f * dy, f * dz};
+      const double dv[3] = {VX[j] - vxi, VY[j] - vyi, VZ[j] - vzi};
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) l[a][b] += dv[a] * g[b];
+      if (renorm) {
+        const double dxj[3] = {-dx, -dy, -dz};
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) mm[a][b] += dxj[a] * g[b];
+      }
+    }
+    p.neighbours[i] = count;
+    double* minv = &pts_.minv[9 * i];
+    if (!(renorm && invert(mm, minv)))
+      for (int q = 0; q < 9; ++q) minv[q] = kIdentity[q];
+    if (renorm) {
+      // L = L_raw M^-1: exact for a linear velocity field.
+      double lc[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) lc[a][b] = l[a][0] * minv[b] + l[a][1] * minv[3 + b] + l[a][2] * minv[6 + b];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) l[a][b] = lc[a][b];
+    }
+    materials::PointInput in;
+    in.d[0] = l[0][0];
+    in.d[1] = l[1][1];
+    in.d[2] = l[2][2];
+    in.d[3] = 0.5 * (l[0][1] + l[1][0]);
+    in.d[4] = 0.5 * (l[1][2] + l[2][1]);
+    in.d[5] = 0.5 * (l[2][0] + l[0][2]);
+    in.w[0] = 0.5 * (l[0][1] - l[1][0]);
+    in.w[1] = 0.5 * (l[1][2] - l[2][1]);
+    in.w[2] = 0.5 * (l[2][0] - l[0][2]);
+    const double trd = in.d[0] + in.d[1] + in.d[2];
+    const auto& part = parts[static_cast<std::size_t>(p.part[i])];
+    const auto& sp = part_[static_cast<std::size_t>(p.part[i])];
+    double* sig = &p.stress[6 * i];
+    double c;
+    if (dt > 0) {
+      // Continuity, time-centred: rho(n+1) = rho(n) (1 - dt trD / 2) / (1 + dt trD / 2).
+      const double rho_old = p.rho[i];
+      const double rho_new = rho_old * (2 - dt * trd) / (2 + dt * trd);
+      p.rho[i] = rho_new;
+      // Smoothing length: dh/dt = h div(v) / 3 (DERIV 0) or h div(v)^(1/3) / 3 (DERIV 1).
+      const double rate = deriv_ == 1 ? std::cbrt(trd) : trd;
+      double h = hi + dt * hi * rate / 3;
+      h = std::clamp(h, sp.hmin * p.h0[i], sp.hmax * p.h0[i]);
+      p.h[i] = h;
+      in.effective_rate = 0;
+      if (part.uses_rate) {
+        const double mdev = trd / 3;
+        const double dd = (in.d[0] - mdev) * (in.d[0] - mdev) + (in.d[1] - mdev) * (in.d[1] - mdev) +
+                          (in.d[2] - mdev) * (in.d[2] - mdev) + 2 * (in.d[3] * in.d[3] + in.d[4] * in.d[4] + in.d[5] * in.d[5]);
+        in.effective_rate = std::sqrt(2.0 / 3.0 * dd);
+      }
+      in.dt = dt;
+      in.density = rho_new;
+      in.length = std::cbrt(MS[i] / rho_new);
+      materials::jaumann_rotate(sig, in.w, dt);
+      double old[6];
+      for (int q = 0; q < 6; ++q) old[q] = sig[q];
+      materials::PointState ps{{sig[0], sig[1], sig[2], sig[3], sig[4], sig[5]}, p.plastic_strain[i],
+                               p.history.data() + p.history_offset[i]};
+      materials::PointResult res;
+      part.material->update(in, ps, res);
+      for (int q = 0; q < 6; ++q) sig[q] = ps.stress[q];
+      p.plastic_strain[i] = ps.plastic_strain;
+      p.failed[i] = res.failed ? 1 : 0;
+      c = res.sound_speed;
+      double work = 0;
+      for (int q = 0; q < 3; ++q) work += 0.5 * (old[q] + sig[q]) * in.d[q];
+      for (int q = 3; q < 6; ++q) work += (old[q] + sig[q]) * in.d[q];
+      p.de_internal[i] = work * MS[i] / (0.5 * (rho_old + rho_new)) * dt;
+    } else {
+      c = std::sqrt(part.material->plane_wave_modulus() / p.rho[i]);
+    }
+    p.sound_speed[i] = c;
+    pts_.rho[i] = p.rho[i];
+    pts_.h[i] = p.h[i];
+    pts_.c[i] = c;
+    for (int q = 0; q < 6; ++q) pts_.stress[6 * i + static_cast<std::size_t>(q)] = sig[q];
+    const double speed = std::sqrt(vxi * vxi + vyi * vyi + vzi * vzi);
+    p.dt[i] = p.h[i] / (c + speed);
+  }
+}
+
+void SphSystem::forces(solver::State& s, double dt) {
+  auto& p = s.particles;
+  const bool renorm = renormalized(form_), own = own_h(form_);
+  // sigma / rho^2 of every point, real and ghost, once.
+  std::vector<double>& sr = scaled_;
+  sr.resize(6 * pts_.n);
+  const long np = static_cast<long>(pts_.n);
+#pragma omp parallel for schedule(static)
+  for (long lj = 0; lj < np; ++lj) {
+    const auto j = static_cast<std::size_t>(lj);
+    const double inv = 1 / (pts_.rho[j] * pts_.rho[j]);
+    for (std::size_t q = 0; q < 6; ++q) sr[6 * j + q] = pts_.stress[6 * j + q] * inv;
+  }
+  const long n = static_cast<long>(n_);
+  const double* X = pts_.x.data();
+  const double* Y = pts_.y.data();
+  const double* Z = pts_.z.data();
+  const double* VX = pts_.vx.data();
+  const double* VY = pts_.vy.data();
+  const double* VZ = pts_.vz.data();
+  const double* H = pts_.h.data();
+  const double* MS = pts_.mass.data();
+  const double* C = pts_.c.data();
+  const double* R = pts_.rho.data();
+  const std::uint8_t* A = pts_.active.data();
+  const double* MI = pts_.minv.data();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (long li = 0; li < n; ++li) {
+    const auto i = static_cast<std::size_t>(li);
+    double* f = &p.force[3 * i];
+    f[0] = f[1] = f[2] = 0;
+    if (!A[i]) {
+      p.internal_energy[i] += p.de_internal[i];  // a particle that failed in this pass did its work
+      continue;
+    }
+    const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i];
+    const double* si = &sr[6 * i];
+    const auto& pi = part_[static_cast<std::size_t>(p.part[i])];
+    double fx = 0, fy = 0, fz = 0, heat = 0;
+    for (auto q = list_.offset[i]; q < list_.offset[i + 1]; ++q) {
+      const auto j = static_cast<std::size_t>(list_.index[static_cast<std::size_t>(q)]);
+      if (!A[j]) continue;
+      const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double hj = H[j], hij = 0.5 * (hi + hj);
+      const double reach = own ? std::max(hi, hj) : hij;
+      if (r2 >= kSupport * kSupport * reach * reach) continue;
+      const double r = std::sqrt(r2);
+      const double* sj = &sr[6 * j];
+      double a[3], b[3];
+      if (own) {
+        const double fi = kernel_gradient_factor(r, hi), fj = kernel_gradient_factor(r, hj);
+        double gi[3] = {fi * dx, fi * dy, fi * dz}, gj[3] = {fj * dx, fj * dy, fj * dz};
+        if (renorm) {
+          double ci[3], cj[3];
+          correct(&MI[9 * i], gi, ci);
+          correct(&MI[9 * j], gj, cj);
+          apply(si, ci, a);
+          apply(sj, cj, b);
+        } else {
+          apply(si, gi, a);
+          apply(sj, gj, b);
+        }
+      } else {
+        const double fs = kernel_gradient_factor(r, hij);
+        double g[3] = {fs * dx, fs * dy, fs * dz};
+        if (renorm) {
+          double ci[3], cj[3];
+          correct(&MI[9 * i], g, ci);
+          correct(&MI[9 * j], g, cj);
+          apply(si, ci, a);
+          apply(sj, cj, b);
+        } else {
+          double st[6];
+          for (int k = 0; k < 6; ++k) st[k] = si[k] + sj[k];
+          apply(st, g, a);
+          b[0] = b[1] = b[2] = 0;
+        }
+      }
+      double ax = a[0] + b[0], ay = a[1] + b[1], az = a[2] + b[2];
+      // Monaghan-Gingold viscosity on approaching pairs, with the pair's mean h, c and rho.
+      const double vdx = (vxi - VX[j]) * dx + (vyi - VY[j]) * dy + (vzi - VZ[j]) * dz;
+      if (vdx < 0 && r2 < kSupport * kSupport * hij * hij) {
+        const auto& pj = j < n_ ? part_[static_cast<std::size_t>(p.part[j])] : pi;
+        const double alpha = 0.5 * (pi.alpha + pj.alpha), beta = 0.5 * (pi.beta + pj.beta);
+        const double mu = hij * vdx / (r2 + 0.01 * hij * hij);
+        const double pv = (-alpha * 0.5 * (C[i] + C[j]) * mu + beta * mu * mu) / (0.5 * (R[i] + R[j]));
+        const double fs = kernel_gradient_factor(r, hij);
+        ax -= pv * fs * dx;
+        ay -= pv * fs * dy;
+        az -= pv * fs * dz;
+        heat += 0.5 * MS[j] * pv * fs * vdx;
+      }
+      fx += MS[j] * ax;
+      fy += MS[j] * ay;
+      fz += MS[j] * az;
+    }
+    const double mi = MS[i];
+    f[0] = mi * fx;
+    f[1] = mi * fy;
+    f[2] = mi * fz;
+    p.de_internal[i] += mi * heat * dt;
+    p.internal_energy[i] += p.de_internal[i];
+  }
+}
+
+std::size_t SphSystem::bytes() const {
+  std::size_t b = 0;
+  for (const auto* v : {&pts_.x, &pts_.y, &pts_.z, &pts_.vx, &pts_.vy, &pts_.vz, &pts_.h, &pts_.rho, &pts_.mass, &pts_.c,
+                        &pts_.stress, &pts_.minv, &ref_x_, &ref_h_, &scaled_})
+    b += v->capacity() * sizeof(double);
+  b += pts_.active.capacity();
+  b += list_.offset.capacity() * sizeof(std::int64_t) + list_.index.capacity() * sizeof(std::int32_t);
+  return b;
+}
+
+void SphSystem::scatter(solver::State& s) const {
+  const auto& p = s.particles;
+  auto& nd = s.nodes;
+  for (std::size_t k = 0; k < n_; ++k) {
+    const auto i = static_cast<std::size_t>(p.node[k]);
+    nd.fx[i] += p.force[3 * k];
+    nd.fy[i] += p.force[3 * k + 1];
+    nd.fz[i] += p.force[3 * k + 2];
+  }
+}
+
+double SphSystem::stable_dt(const solver::State& s) const {
+  double dt = INFINITY;
+  for (std::size_t k = 0; k < n_; ++k)
+    if (pts_.active.size() > k && pts_.active[k]) dt = std::min(dt, s.particles.dt[k]);
+  return dt;
+}
+
+void SphSystem::screen(const solver::State& s, double t, SphPassReport& rep) {
+  const auto& p = s.particles;
+  for (std::size_t k = 0; k < n_; ++k) {
+    if (!p.active[k]) continue;
+    const double v2 = pts_.vx[k] * pts_.vx[k] + pts_.vy[k] * pts_.vy[k] + pts_.vz[k] * pts_.vz[k];
+    const auto& ps = part_[static_cast<std::size_t>(p.part[k])];
+    const char* why = nullptr;
+    if (v2 > maxv_ * maxv_) why = "MAXV";
+    else if (box_ && !box_->contains(pts_.x[k], pts_.y[k], pts_.z[k])) why = "left the box";
+    else if (t > death_ || t > ps.death) why = "death time";
+    if (!why) continue;
+    pts_.active[k] = 0;
+    rep.deactivated.emplace_back(k, why);
+  }
+}
+
+}  // namespace crater::sph

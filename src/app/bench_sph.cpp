@@ -1,0 +1,102 @@
+// `crater bench sph [--particles N] [--cycles K] [--ncbs C]`: an elastic SPH cube of about N
+// particles (spacing 1, CSLH 1.2: 56 neighbours each inside), FORM 0 and FORM 1, for 1 and 2
+// threads: particle-steps per second per core over the whole step (neighbour search, the SPH
+// pass, the nodal update), the share of the neighbour search, and the bytes held per particle.
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "app/bench_sph.hpp"
+#include "app/command.hpp"
+#include "deck/reader.hpp"
+#include "solver/explicit.hpp"
+
+namespace crater::app {
+namespace {
+
+std::string cube_deck(int n, int cycles, int form, int ncbs) {
+  std::string d = "*KEYWORD\n*NODE\n";
+  char buf[160];
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        std::snprintf(buf, sizeof buf, "%d,%.1f,%.1f,%.1f\n", 1 + i + n * (j + n * k), i + 0.5, j + 0.5, k + 0.5);
+        d += buf;
+      }
+  d += "*ELEMENT_SPH\n";
+  for (int q = 1; q <= n * n * n; ++q) d += std::to_string(q) + ",1,7.85e-6\n";
+  d += "*PART\ncube\n1,1,1\n*SECTION_SPH\n1,1.2\n*MAT_ELASTIC\n1,7.85e-6,210.,0.3\n";
+  d += "*CONTROL_SPH\n" + std::to_string(ncbs) + ",0,1e20,3,150," + std::to_string(form) + "\n";
+  // A drift, so that the particles move away from where the list was built.
+  d += "*INITIAL_VELOCITY_GENERATION\n1,2,0.0,1.0,0.5,0.25\n";
+  d += "*CONTROL_TERMINATION\n1e9," + std::to_string(cycles) + "\n*END\n";
+  return d;
+}
+
+struct Quiet : solver::StepObserver {};
+
+}  // namespace
+
+int bench_sph(const std::vector<std::string>& args) {
+  long particles = 100000;
+  int cycles = 20, ncbs = 1;
+  for (std::size_t i = 1; i + 1 < args.size(); i += 2) {
+    if (args[i] == "--particles") particles = std::atol(args[i + 1].c_str());
+    else if (args[i] == "--cycles") cycles = std::atoi(args[i + 1].c_str());
+    else if (args[i] == "--ncbs") ncbs = std::atoi(args[i + 1].c_str());
+    else {
+      std::fprintf(stderr, "crater bench sph: unknown option '%s'\n", args[i].c_str());
+      return kExitUsage;
+    }
+  }
+  if (particles < 8 || cycles < 1 || ncbs < 1) {
+    std::fprintf(stderr, "crater bench sph: --particles (8 or more), --cycles and --ncbs need positive integers\n");
+    return kExitUsage;
+  }
+  const int n = std::max(2, static_cast<int>(std::lround(std::cbrt(static_cast<double>(particles)))));
+  std::printf("bench sph: %d elastic particles (%d^3, spacing 1, CSLH 1.2), %d cycles, NCBS %d\n", n * n * n, n, cycles, ncbs);
+  for (int form : {0, 1}) {
+    const auto path = std::filesystem::temp_directory_path() / ("crater-bench-sph-" + std::to_string(form) + ".k");
+    std::ofstream(path) << cube_deck(n, cycles, form, ncbs);
+    auto deck = deck::read_deck(path.string());
+    std::filesystem::remove(path);
+    if (!deck->ok()) {
+      std::fputs(deck->diag.format_all().c_str(), stderr);
+      return kExitDeckError;
+    }
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      solver::State s;
+      solver::ExplicitSolver solver(deck->model, s);
+      Quiet q;
+      const auto t0 = std::chrono::steady_clock::now();
+      solver.run(q);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double np = static_cast<double>(s.particles.n);
+      // Steps taken: the initial force pass and one per cycle.
+      const double rate = np * static_cast<double>(s.cycle + 1) / wall / threads;
+      const double search = solver.sph().search_seconds() / wall;
+      // Bytes per particle: its node, its particle state and the SPH system's working arrays.
+      std::size_t bytes = solver.sph().bytes();
+      const auto& p = s.particles;
+      for (const auto* v : {&p.rho, &p.h, &p.h0, &p.stress, &p.plastic_strain, &p.history, &p.internal_energy,
+                            &p.sound_speed, &p.dt, &p.de_internal, &p.force})
+        bytes += v->capacity() * sizeof(double);
+      bytes += (p.node.capacity() + p.part.capacity() + p.neighbours.capacity()) * 4 + p.history_offset.capacity() * 8 +
+               p.active.capacity() + p.failed.capacity();
+      const auto& nd = s.nodes;
+      bytes += 13 * nd.x.capacity() * sizeof(double) + nd.fixed.capacity() + nd.active.capacity();
+      std::printf("bench sph form=%d threads=%d particle-steps/s/core=%.4g bytes/particle=%.0f search-share=%.1f%% "
+                  "rebuilds=%ld\n",
+                  form, threads, rate, static_cast<double>(bytes) / np, 100 * search, solver.sph().rebuilds());
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace crater::app

@@ -1,0 +1,303 @@
+// SPH verification: waves, symmetry planes, energy and momentum, deactivation.
+//
+// Lattices of 1 mm particles with h = 1.2 mm (CSLH 1.2: 56 neighbours inside the support),
+// elastic steel in mm, ms, kg, GPa.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "verification/sph_support.hpp"
+
+namespace crater {
+namespace {
+
+using verif::num;
+
+// ---------------------------------------------------------------------------------------
+// Waves. A bar of 5 x 5 particles across and 200 long, confined laterally by four symmetry
+// planes (half a spacing from the outer layers), driven at x = 0 by a prescribed velocity
+// that ramps to V on the first layer. The half-amplitude front, timed at the axis particles
+// at x = 50.5 and x = 150.5 from nodout.csv, must travel at the dilatational speed
+// sqrt((lambda + 2 mu) / rho): the ghosts make the bar a slice of an infinite medium in
+// uniaxial strain. Tolerances (the issue's): 1.5 % for the renormalised form, whose gradient
+// is exact for the linear part of the field; 3 % for the standard form, whose lattice moment
+// at h = 1.2 spacings is about 0.98 (a 2 % softer gradient in each of the two derivatives the
+// wave equation takes... in part cancelled by the support's reach).
+constexpr double kVel = 10.0;    // mm/ms
+constexpr double kRamp = 0.002;  // ms
+
+double arrival(const verif::Csv& c, long node) {
+  const auto t = c.col("time"), n = c.col("node"), vx = c.col("vx");
+  double tp = NAN, vp = 0;
+  for (const auto& row : c.rows) {
+    if (static_cast<long>(row[n]) != node) continue;
+    if (row[vx] >= kVel / 2 && !std::isnan(tp)) return tp + (kVel / 2 - vp) * (row[t] - tp) / (row[vx] - vp);
+    tp = row[t];
+    vp = row[vx];
+  }
+  return NAN;
+}
+
+double sph_bar_speed(int form) {
+  verif::Lattice bar;
+  bar.nx = 200, bar.ny = 5, bar.nz = 5;
+  std::string d = "*KEYWORD\n" + bar.deck_text() + verif::sph_part(1, 1, 1, verif::elastic_steel()) + verif::control_sph(form);
+  d += "*CONTROL_TERMINATION\n0.031\n";
+  for (auto [t, h] : {std::pair<std::array<double, 3>, std::array<double, 3>>{{0, 0, 0}, {0, 1, 0}},
+                      {{0, 5, 0}, {0, 4, 0}},
+                      {{0, 0, 0}, {0, 0, 1}},
+                      {{0, 0, 5}, {0, 0, 4}}})
+    d += verif::symmetry_plane(t, h);
+  std::vector<long> end;
+  for (int k = 0; k < 5; ++k)
+    for (int j = 0; j < 5; ++j) end.push_back(bar.id(0, j, k));
+  d += verif::node_set(1, end);
+  d += "*DEFINE_CURVE\n1\n0.0,0.0\n" + num(kRamp) + "," + num(kVel) + "\n1000.0," + num(kVel) + "\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_SET\n1,1,0,1,1.0\n";
+  const long near = bar.id(50, 2, 2), far = bar.id(150, 2, 2);
+  d += "*DATABASE_NODOUT\n1.0e-6\n*DATABASE_HISTORY_NODE\n" + std::to_string(near) + "," + std::to_string(far) + "\n*END\n";
+  test::TempDir dir;
+  const auto deck = dir.write("bar.k", d);
+  const auto out = dir.path() / "out";
+  auto r = test::run_crater("run '" + deck + "' -o '" + out.string() + "' --quiet --threads 1");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  const auto csv = verif::read_csv(out / "nodout.csv");
+  return 100.0 / (arrival(csv, far) - arrival(csv, near));
+}
+
+TEST(SphWave, RenormalizedFrontTravelsAtTheDilatationalSpeed) {
+  const double cp = std::sqrt(verif::plane_wave_modulus() / verif::kRho);
+  const double c = sph_bar_speed(1);
+  ASSERT_TRUE(std::isfinite(c)) << "the front did not reach both stations";
+  std::printf("[ SPH wave, FORM 1 ] c = %.2f mm/ms, sqrt((lambda+2mu)/rho) = %.2f: error %+.3f %%\n", c, cp,
+              100 * (c / cp - 1));
+  EXPECT_LT(std::fabs(c / cp - 1), 0.015);
+}
+
+TEST(SphWave, StandardFrontTravelsAtTheDilatationalSpeed) {
+  const double cp = std::sqrt(verif::plane_wave_modulus() / verif::kRho);
+  const double c = sph_bar_speed(0);
+  ASSERT_TRUE(std::isfinite(c)) << "the front did not reach both stations";
+  std::printf("[ SPH wave, FORM 0 ] c = %.2f mm/ms, sqrt((lambda+2mu)/rho) = %.2f: error %+.3f %%\n", c, cp,
+              100 * (c / cp - 1));
+  EXPECT_LT(std::fabs(c / cp - 1), 0.03);
+}
+
+// ---------------------------------------------------------------------------------------
+// Energy and momentum. A free elastic cube of 8 x 8 x 8 particles with a linear initial
+// velocity field (a drift, a stretch and a shear), artificial viscosity off by tiny values:
+// the semi-discrete equations of FORM 0 and FORM 2 conserve energy (the stress work of each
+// particle is the power its pair forces take from the motion: the velocity gradient and the
+// momentum equation use the same kernel gradients) and the pair forces are equal and
+// opposite, so momentum is conserved to round-off. What central differences add is the
+// measurement: kinetic energy from the half-step velocities averaged to the full step is off
+// by about (omega dt)^2 / 8 of a mode's energy, and the cube's breathing mode has
+// omega ~ pi c / L. At TSSFAC 0.9 (dt = 1.08 spacings / c with h = 1.2 spacings) that is
+// 1 %, oscillating with the mode, not growing; halving the step quarters it (checked below),
+// so the 0.5 % bound is applied at TSSFAC 0.45.
+struct Balance {
+  double energy_drift = 0;    // largest |E / E0 - 1|
+  double momentum_drift = 0;  // largest |p - p0| / |m v| scale
+};
+
+Balance free_cube(int form, long cycles, double tssfac = 0.45) {
+  verif::Lattice cube;
+  cube.nx = cube.ny = cube.nz = 8;
+  std::string d = "*KEYWORD\n" + cube.deck_text() + verif::sph_part(1, 1, 1, verif::elastic_steel(), 1) +
+                  "*HOURGLASS\n1,0,0.0,0,1e-20,1e-20\n" + verif::control_sph(form);
+  d += "*CONTROL_TERMINATION\n1e9," + std::to_string(cycles) + "\n*CONTROL_TIMESTEP\n0.0," + num(tssfac) + "\n";
+  d += "*INITIAL_VELOCITY_NODE\n";
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 8; ++j)
+      for (int i = 0; i < 8; ++i) {
+        const auto p = cube.position(i, j, k);
+        const double x = p[0] - 4, y = p[1] - 4, z = p[2] - 4;
+        d += std::to_string(cube.id(i, j, k)) + "," + num(1.0 + 0.5 * x + 0.2 * y) + "," + num(-0.5 + 0.3 * z) + "," +
+             num(0.25 - 0.4 * z + 0.1 * x) + "\n";
+      }
+  d += "*END\n";
+  auto r = verif::read_ok(d);
+  solver::State s;
+  solver::ExplicitSolver solver(r->model, s);
+  Balance b;
+  double p0[3] = {0, 0, 0}, scale = 0;
+  verif::Observe obs([&](const solver::State& st) {
+    double pm[3] = {0, 0, 0}, mv = 0;
+    for (std::size_t i = 0; i < st.nodes.n; ++i) {
+      const double m = st.nodes.mass[i];
+      pm[0] += m * st.nodes.vx[i], pm[1] += m * st.nodes.vy[i], pm[2] += m * st.nodes.vz[i];
+      mv += m * std::sqrt(st.nodes.vx[i] * st.nodes.vx[i] + st.nodes.vy[i] * st.nodes.vy[i] + st.nodes.vz[i] * st.nodes.vz[i]);
+    }
+    if (st.cycle == 0) {
+      for (int q = 0; q < 3; ++q) p0[q] = pm[q];
+      scale = mv;
+    }
+    for (int q = 0; q < 3; ++q) b.momentum_drift = std::max(b.momentum_drift, std::fabs(pm[q] - p0[q]) / scale);
+    b.energy_drift = std::max(b.energy_drift, std::fabs(st.energy.ratio() - 1));
+  });
+  const auto term = solver.run(obs);
+  EXPECT_TRUE(term.normal) << term.message;
+  EXPECT_EQ(s.cycle, cycles);
+  return b;
+}
+
+TEST(SphEnergy, StandardFormConservesEnergyAndMomentum) {
+  const auto b = free_cube(0, 5000);
+  std::printf("[ SPH energy, FORM 0 ] energy drift %.3e, momentum drift %.3e\n", b.energy_drift, b.momentum_drift);
+  EXPECT_LT(b.energy_drift, 0.005);
+  EXPECT_LT(b.momentum_drift, 1e-12);
+}
+
+TEST(SphEnergy, SymmetricFormConservesEnergyAndMomentum) {
+  const auto b = free_cube(2, 5000);
+  std::printf("[ SPH energy, FORM 2 ] energy drift %.3e, momentum drift %.3e\n", b.energy_drift, b.momentum_drift);
+  EXPECT_LT(b.energy_drift, 0.005);
+  EXPECT_LT(b.momentum_drift, 1e-12);
+}
+
+// The error is the second-order measurement error, not a drift: over the same simulated time,
+// halving the step divides it by about four.
+TEST(SphEnergy, EnergyErrorIsSecondOrderInTheTimeStep) {
+  const auto coarse = free_cube(0, 600, 0.9), fine = free_cube(0, 1200, 0.45);
+  std::printf("[ SPH energy, FORM 0 ] largest error %.3e at TSSFAC 0.9, %.3e at 0.45: ratio %.2f\n",
+              coarse.energy_drift, fine.energy_drift, coarse.energy_drift / fine.energy_drift);
+  EXPECT_GT(coarse.energy_drift / fine.energy_drift, 3.5);
+  EXPECT_LT(coarse.energy_drift / fine.energy_drift, 4.5);
+}
+
+// The renormalised forms trade conservation for consistency: report their drift (no bound).
+TEST(SphEnergy, RenormalizedFormsReportTheirDrift) {
+  for (int form : {1, 3}) {
+    const auto b = free_cube(form, 1000);
+    std::printf("[ SPH energy, FORM %d ] energy drift %.3e, momentum drift %.3e over 1000 cycles\n", form,
+                b.energy_drift, b.momentum_drift);
+    EXPECT_TRUE(std::isfinite(b.energy_drift));
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Symmetry planes. An aluminium SPH block (4 x 4 x 4) strikes a steel SPH block
+// (10 x 10 x 6) on its axis at 50 m/s: modelled whole, and as a quarter (2 x 2 x 4 on
+// 5 x 5 x 6) with symmetry planes x = 0 and y = 0, half a spacing from the particles. The
+// ghosts are the exact mirror images, so the quarter must follow the whole model: the axial
+// displacement histories of the particles next to the axis agree within 1 % of their
+// largest value (only the order of floating-point sums differs). The two materials meet
+// through the kernel sums alone (CONT 0): the striker's particle next to the axis must stay
+// above the target's.
+struct AxisHistory {
+  std::vector<double> striker, target_top, target_deep;  // z displacement per step
+  double min_gap = INFINITY;  // striker bottom minus target top, next to the axis
+};
+
+AxisHistory strike(bool quarter) {
+  verif::Lattice target, striker;
+  target.nx = target.ny = quarter ? 5 : 10;
+  target.nz = 6;
+  target.ox = target.oy = quarter ? 0 : -5;
+  target.oz = -6;
+  striker.nx = striker.ny = quarter ? 2 : 4;
+  striker.nz = 4;
+  striker.ox = striker.oy = quarter ? 0 : -2;
+  striker.oz = 0;
+  striker.first_id = 10001;
+  striker.part = 2;
+  striker.rho = 2.7e-6;
+  std::string d = "*KEYWORD\n" + target.deck_text() + striker.deck_text() +
+                  verif::sph_part(1, 1, 1, verif::elastic_steel()) +
+                  verif::sph_part(2, 2, 2, verif::elastic(2, 2.7e-6, 70.0, 0.33)) + verif::control_sph(0);
+  d += "*CONTROL_TERMINATION\n0.02\n*INITIAL_VELOCITY_NODE\n";
+  for (long k = 0; k < striker.count(); ++k) d += std::to_string(striker.first_id + k) + ",0.0,0.0,-50.0\n";
+  if (quarter) d += verif::symmetry_plane({0, 0, 0}, {1, 0, 0}) + verif::symmetry_plane({0, 0, 0}, {0, 1, 0});
+  d += "*END\n";
+  auto r = verif::read_ok(d);
+  solver::State s;
+  solver::ExplicitSolver solver(r->model, s);
+  // The particles at (0.5, 0.5, z): lattice index nx/2 in the whole model, 0 in the quarter.
+  const int ct = quarter ? 0 : 5, cs = quarter ? 0 : 2;
+  const auto is = verif::node_index(r->model, solver, striker.id(cs, cs, 0));
+  const auto it = verif::node_index(r->model, solver, target.id(ct, ct, 5));
+  const auto id = verif::node_index(r->model, solver, target.id(ct, ct, 2));
+  const double zs = s.nodes.z[is], zt = s.nodes.z[it], zd = s.nodes.z[id];
+  AxisHistory hist;
+  verif::Observe obs([&](const solver::State& st) {
+    hist.striker.push_back(st.nodes.z[is] - zs);
+    hist.target_top.push_back(st.nodes.z[it] - zt);
+    hist.target_deep.push_back(st.nodes.z[id] - zd);
+    hist.min_gap = std::min(hist.min_gap, st.nodes.z[is] - st.nodes.z[it]);
+  });
+  const auto term = solver.run(obs);
+  EXPECT_TRUE(term.normal) << term.message;
+  return hist;
+}
+
+double worst_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double peak = 0, diff = 0;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    peak = std::max(peak, std::fabs(a[k]));
+    diff = std::max(diff, std::fabs(a[k] - b[k]));
+  }
+  return peak > 0 ? diff / peak : INFINITY;
+}
+
+TEST(SphSymmetry, QuarterModelWithTwoPlanesFollowsTheWholeModel) {
+  const auto whole = strike(false), quarter = strike(true);
+  ASSERT_EQ(whole.striker.size(), quarter.striker.size());
+  const double e1 = worst_difference(whole.striker, quarter.striker);
+  const double e2 = worst_difference(whole.target_top, quarter.target_top);
+  const double e3 = worst_difference(whole.target_deep, quarter.target_deep);
+  std::printf("[ SPH symmetry ] axis displacement differences: striker %.2e, target top %.2e, deep %.2e; "
+              "smallest gap %.3f mm\n", e1, e2, e3, std::min(whole.min_gap, quarter.min_gap));
+  EXPECT_LT(e1, 0.01);
+  EXPECT_LT(e2, 0.01);
+  EXPECT_LT(e3, 0.01);
+  // The striker moved (the test is not of two models at rest: the interface moves at about
+  // 13 m/s for the 1.6 us the striker's wave takes to come back) and did not pass through.
+  EXPECT_LT(*std::min_element(whole.striker.begin(), whole.striker.end()), -0.01);
+  EXPECT_GT(whole.min_gap, 0.0);
+  EXPECT_GT(quarter.min_gap, 0.0);
+}
+
+// ---------------------------------------------------------------------------------------
+// MAXV. One particle of a cube at rest is driven by a prescribed velocity ramp that passes
+// MAXV at t = 0.5 MAXV-time: it leaves the computation in the first pass after that, and
+// its mass and momentum are in the eroded books: active + eroded = the start.
+TEST(SphDeactivation, ParticlePushedPastMaxvIsDeactivatedAndTheBooksClose) {
+  verif::Lattice cube;
+  cube.nx = cube.ny = cube.nz = 4;
+  const double maxv = 50.0;
+  const long driven = cube.id(3, 3, 3);
+  std::string d = "*KEYWORD\n" + cube.deck_text() + verif::sph_part(1, 1, 1, verif::elastic_steel()) +
+                  verif::control_sph(0, 1, maxv) + "*CONTROL_TERMINATION\n0.01\n";
+  // v = 100 t / 0.004 ms: MAXV = 50 at t = 0.002 ms.
+  d += "*DEFINE_CURVE\n7\n0.0,0.0\n0.004,100.0\n";
+  d += "*BOUNDARY_PRESCRIBED_MOTION_NODE\n" + std::to_string(driven) + ",1,0,7,1.0\n*END\n";
+  auto r = verif::read_ok(d);
+  solver::State s;
+  solver::ExplicitSolver solver(r->model, s);
+  const double m0 = verif::kRho * 64;
+  double t_off = NAN;
+  const auto i = verif::node_index(r->model, solver, driven);
+  verif::Observe obs([&](const solver::State& st) {
+    if (std::isnan(t_off) && !st.nodes.active[i]) t_off = st.time;
+    double m = 0;
+    for (std::size_t q = 0; q < st.nodes.n; ++q) m += st.nodes.mass[q];
+    EXPECT_NEAR(m + st.energy.eroded_mass, m0, 1e-12 * m0);
+  });
+  const auto term = solver.run(obs);
+  ASSERT_TRUE(term.normal) << term.message;
+  ASSERT_FALSE(std::isnan(t_off)) << "the driven particle was never deactivated";
+  // Deactivated in the pass after its half-step velocity passed MAXV: within two steps of t = 0.002.
+  EXPECT_GT(t_off, 0.002 - 2 * s.dt);
+  EXPECT_LT(t_off, 0.002 + 2 * s.dt);
+  EXPECT_EQ(solver.deactivations().at("MAXV"), 1);
+  EXPECT_NEAR(s.energy.eroded_mass, verif::kRho, 1e-15);
+  // It left with its velocity, just past MAXV (dragged through the lattice, it also moves sideways).
+  const double* pe = s.energy.eroded_momentum;
+  const double speed = std::sqrt(pe[0] * pe[0] + pe[1] * pe[1] + pe[2] * pe[2]) / verif::kRho;
+  EXPECT_GT(speed, maxv);
+  EXPECT_LT(speed, 1.5 * maxv);
+}
+
+}  // namespace
+}  // namespace crater
