@@ -201,6 +201,7 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
   const double* H = pts_.h.data();
   const double* MS = pts_.mass.data();
   const std::uint8_t* A = pts_.active.data();
+  const double* IH = inverse_h();
 #pragma omp parallel for schedule(dynamic, 256)
   for (long li = 0; li < n; ++li) {
     const auto i = static_cast<std::size_t>(li);
@@ -220,10 +221,11 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
       if (!A[j]) continue;
       const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
-      const double hk = own ? hi : 0.5 * (hi + H[j]);
+      const double hk = own || H[j] == hi ? hi : 0.5 * (hi + H[j]);
       if (r2 >= kSupport * kSupport * hk * hk) continue;
       ++count;
-      const double f = kernel_gradient_factor(std::sqrt(r2), hk) * MS[j] * inv_rho;
+      const double ihk = hk == hi ? IH[i] : 1 / hk;
+      const double f = kernel_gradient_factor_inv(std::sqrt(r2), ihk) * MS[j] * inv_rho;
       const double g[3] = {f * dx, f * dy, f * dz};
       const double dv[3] = {VX[j] - vxi, VY[j] - vyi, VZ[j] - vzi};
       for (int a = 0; a < 3; ++a)
@@ -335,6 +337,7 @@ void SphSystem::forces(solver::State& s, double dt) {
   const double* R = pts_.rho.data();
   const std::uint8_t* A = pts_.active.data();
   const double* MI = pts_.minv.data();
+  const double* IH = inverse_h();
 #pragma omp parallel for schedule(dynamic, 256)
   for (long li = 0; li < n; ++li) {
     const auto i = static_cast<std::size_t>(li);
@@ -358,9 +361,12 @@ void SphSystem::forces(solver::State& s, double dt) {
       if (r2 >= kSupport * kSupport * reach * reach) continue;
       const double r = std::sqrt(r2);
       const double* sj = &sr[6 * j];
+      // The kernel factors at h_i, h_j and their mean: one evaluation when the two are equal.
+      const double fi = kernel_gradient_factor_inv(r, IH[i]);
+      const double fj = hj == hi ? fi : kernel_gradient_factor_inv(r, IH[j]);
+      const double fs = hj == hi ? fi : kernel_gradient_factor(r, hij);
       double a[3], b[3];
       if (own) {
-        const double fi = kernel_gradient_factor(r, hi), fj = kernel_gradient_factor(r, hj);
         double gi[3] = {fi * dx, fi * dy, fi * dz}, gj[3] = {fj * dx, fj * dy, fj * dz};
         if (renorm) {
           double ci[3], cj[3];
@@ -373,7 +379,6 @@ void SphSystem::forces(solver::State& s, double dt) {
           apply(sj, gj, b);
         }
       } else {
-        const double fs = kernel_gradient_factor(r, hij);
         double g[3] = {fs * dx, fs * dy, fs * dz};
         if (renorm) {
           double ci[3], cj[3];
@@ -396,7 +401,6 @@ void SphSystem::forces(solver::State& s, double dt) {
         const double alpha = 0.5 * (pi.alpha + pj.alpha), beta = 0.5 * (pi.beta + pj.beta);
         const double mu = hij * vdx / (r2 + 0.01 * hij * hij);
         const double pv = (-alpha * 0.5 * (C[i] + C[j]) * mu + beta * mu * mu) / (0.5 * (R[i] + R[j]));
-        const double fs = kernel_gradient_factor(r, hij);
         ax -= pv * fs * dx;
         ay -= pv * fs * dy;
         az -= pv * fs * dz;
@@ -415,10 +419,16 @@ void SphSystem::forces(solver::State& s, double dt) {
   }
 }
 
+const double* SphSystem::inverse_h() {
+  inv_h_.resize(pts_.n);
+  for (std::size_t k = 0; k < pts_.n; ++k) inv_h_[k] = 1 / pts_.h[k];
+  return inv_h_.data();
+}
+
 std::size_t SphSystem::bytes() const {
   std::size_t b = 0;
   for (const auto* v : {&pts_.x, &pts_.y, &pts_.z, &pts_.vx, &pts_.vy, &pts_.vz, &pts_.h, &pts_.rho, &pts_.mass, &pts_.c,
-                        &pts_.stress, &pts_.minv, &ref_x_, &ref_h_, &scaled_})
+                        &pts_.stress, &pts_.minv, &ref_x_, &ref_h_, &scaled_, &inv_h_})
     b += v->capacity() * sizeof(double);
   b += pts_.active.capacity();
   b += list_.offset.capacity() * sizeof(std::int64_t) + list_.index.capacity() * sizeof(std::int32_t);

@@ -1,4 +1,4 @@
-// `crater bench sph [--particles N] [--cycles K] [--ncbs C]`: an elastic SPH cube of about N
+// `crater bench sph [--particles N] [--cycles K] [--ncbs C] [--threads T]`: an elastic SPH cube of about N
 // particles (spacing 1, CSLH 1.2: 56 neighbours each inside), FORM 0 and FORM 1, for 1 and 2
 // threads: particle-steps per second per core over the whole step (neighbour search, the SPH
 // pass, the nodal update), the share of the neighbour search, and the bytes held per particle.
@@ -33,7 +33,7 @@ std::string cube_deck(int n, int cycles, int form, int ncbs) {
   d += "*PART\ncube\n1,1,1\n*SECTION_SPH\n1,1.2\n*MAT_ELASTIC\n1,7.85e-6,210.,0.3\n";
   d += "*CONTROL_SPH\n" + std::to_string(ncbs) + ",0,1e20,3,150," + std::to_string(form) + "\n";
   // A drift, so that the particles move away from where the list was built.
-  d += "*INITIAL_VELOCITY_GENERATION\n1,2,0.0,1.0,0.5,0.25\n";
+  d += "*INITIAL_VELOCITY\n0\n1.0,0.5,0.25\n";
   d += "*CONTROL_TERMINATION\n1e9," + std::to_string(cycles) + "\n*END\n";
   return d;
 }
@@ -44,11 +44,12 @@ struct Quiet : solver::StepObserver {};
 
 int bench_sph(const std::vector<std::string>& args) {
   long particles = 100000;
-  int cycles = 20, ncbs = 1;
+  int cycles = 20, ncbs = 1, only_threads = 0;
   for (std::size_t i = 1; i + 1 < args.size(); i += 2) {
     if (args[i] == "--particles") particles = std::atol(args[i + 1].c_str());
     else if (args[i] == "--cycles") cycles = std::atoi(args[i + 1].c_str());
     else if (args[i] == "--ncbs") ncbs = std::atoi(args[i + 1].c_str());
+    else if (args[i] == "--threads") only_threads = std::atoi(args[i + 1].c_str());
     else {
       std::fprintf(stderr, "crater bench sph: unknown option '%s'\n", args[i].c_str());
       return kExitUsage;
@@ -70,6 +71,7 @@ int bench_sph(const std::vector<std::string>& args) {
       return kExitDeckError;
     }
     for (int threads : {1, 2}) {
+      if (only_threads > 0 && threads != only_threads) continue;
       omp_set_num_threads(threads);
       solver::State s;
       solver::ExplicitSolver solver(deck->model, s);

@@ -94,7 +94,7 @@ int bench_io(const deck::DeckResult& deck, int states) {
 int run(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "sph") return bench_sph(args);
   if (args.empty() || (args[0] != "hex" && args[0] != "io")) {
-    std::fprintf(stderr, "usage: crater bench hex|io [--elements N] [--cycles K] | sph [--particles N] [--cycles K] [--ncbs C]\n");
+    std::fprintf(stderr, "usage: crater bench hex|io [--elements N] [--cycles K] | sph [--particles N] [--cycles K] [--ncbs C] [--threads T]\n");
     return kExitUsage;
   }
   long elements = 100000;
@@ -144,6 +144,6 @@ int run(const std::vector<std::string>& args) {
 CRATER_COMMAND("bench",
                "measure speed: `bench hex` times the hexahedron element loop, `bench sph` the SPH step, `bench io` the "
                "state writers",
-               "bench hex|io [--elements N] [--cycles K] | sph [--particles N] [--cycles K] [--ncbs C]", run)
+               "bench hex|io [--elements N] [--cycles K] | sph [--particles N] [--cycles K] [--ncbs C] [--threads T]", run)
 
 }  // namespace crater::app

@@ -301,3 +301,38 @@ TEST(SphDeactivation, ParticlePushedPastMaxvIsDeactivatedAndTheBooksClose) {
 
 }  // namespace
 }  // namespace crater
+
+namespace crater {
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Threads and restart. The strike deck (renormalised FORM 1, viscosity, plasticity, two
+// symmetry planes, a search every 3 cycles) run with 1 and 2 threads, and stopped at 37 %
+// and continued from its restart, writes the same bytes: every particle sums over its own
+// neighbours in index order, and pairs beyond the support are skipped, so neither the thread
+// schedule nor when the list was rebuilt (a restart rebuilds it at once) changes a bit.
+TEST(SphRestartAndThreads, StrikeDeckIsBitIdenticalAcrossThreadsAndARestart) {
+  test::TempDir dir;
+  const std::string deck = "'" + test::source_path("tests/decks/good/sph_strike.k") + "'";
+  const char* files[] = {"glstat.csv", "matsum.csv", "nodout.csv"};
+  auto run = [&](const std::string& args) {
+    auto r = test::run_crater("run " + deck + " --quiet " + args);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+  };
+  const auto one = dir.path() / "one", two = dir.path() / "two", part = dir.path() / "part";
+  run("-o '" + one.string() + "' --threads 1");
+  run("-o '" + two.string() + "' --threads 2");
+  run("-o '" + part.string() + "' --set ENDT=0.0074 --threads 2");
+  run("--restart '" + (part / "restart.h5").string() + "' --threads 1");
+  const auto glstat = verif::read_csv(one / "glstat.csv");
+  ASSERT_GT(glstat.rows.size(), 100u);  // the whole run, not a few rows
+  for (const char* f : files) {
+    const auto a = verif::slurp(one / f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_TRUE(a == verif::slurp(two / f)) << f << " differs between 1 and 2 threads";
+    EXPECT_TRUE(a == verif::slurp(part / f)) << f << " differs after the restart";
+  }
+}
+
+}  // namespace
+}  // namespace crater
