@@ -51,8 +51,8 @@ void check_coordinates(const double* x, const double* y, const double* z, std::s
 // and the brute force can trust every coordinate and smoothing length they read.
 std::vector<Index> validated_active_points(const PointCloud& c, double skin) {
   if (c.n_query > c.n_points)
-    throw std::invalid_argument("SPH neighbour search: n_query (" + std::to_string(c.n_query) +
-                                ") exceeds n_points (" + std::to_string(c.n_points) + ")");
+    throw std::invalid_argument("SPH neighbour search: n_query (" + std::to_string(c.n_query) + ") exceeds n_points (" +
+                                std::to_string(c.n_points) + ")");
   if (c.n_points > 0 && (!c.x || !c.y || !c.z || !c.h))
     throw std::invalid_argument("SPH neighbour search: null coordinate or smoothing-length array");
   if (!std::isfinite(skin) || skin < 0.0)
@@ -288,8 +288,8 @@ class Candidates {
 };
 
 // Calls visit(candidates, query) once for every query i (active, i < n_query), with the
-// candidates of i's cell (by index if asked), from the threads of one parallel sweep over the cells; which thread
-// handles a row never changes its content.
+// candidates of i's cell (by index if asked), from the threads of one parallel sweep over
+// the cells; which thread handles a row never changes its content.
 template <typename Visit>
 void sweep_queries(const CellGrid& g, std::size_t n_query, bool by_index, Visit&& visit) {
   const auto nq = static_cast<Index>(n_query);
@@ -406,25 +406,32 @@ double nearest_squared(const CellGrid& g, const double* x, const double* y, cons
   const double *px = g.px(), *py = g.py(), *pz = g.pz();
   const Index* id = g.id();
   double best = std::numeric_limits<double>::infinity();
+  // Returns true on finding a duplicate, which ends the search at once: without that, m
+  // points at one place (one cell) would cost m^2.
   auto scan = [&](Cell x0, Cell x1, Cell cy, Cell cz) {
     const auto [s0, s1] = g.run(x0, x1, cy, cz);
     for (std::size_t s = s0; s < s1; ++s) {
       const double dx = xi - px[s], dy = yi - py[s], dz = zi - pz[s];
       const double d2 = dx * dx + dy * dy + dz * dz;
-      if (d2 < best && id[s] != i) best = d2;
+      if (d2 < best && id[s] != i) {
+        best = d2;
+        if (d2 == 0.0) return true;
+      }
     }
+    return false;
   };
   const Cell widest = std::max({g.n(0), g.n(1), g.n(2)});
   for (Cell r = 0; r < widest; ++r) {
     const Cell x0 = std::max<Cell>(c[0] - r, 0), x1 = std::min<Cell>(c[0] + r, g.n(0) - 1);
     for (Cell cz = std::max<Cell>(c[2] - r, 0); cz <= std::min<Cell>(c[2] + r, g.n(2) - 1); ++cz)
       for (Cell cy = std::max<Cell>(c[1] - r, 0); cy <= std::min<Cell>(c[1] + r, g.n(1) - 1); ++cy) {
-        if (std::abs(cz - c[2]) == r || std::abs(cy - c[1]) == r) {
-          scan(x0, x1, cy, cz);  // a face of the ring's cube: the whole row
-        } else {
-          if (c[0] - r >= 0) scan(c[0] - r, c[0] - r, cy, cz);  // inside: only the two ends
-          if (c[0] + r < g.n(0)) scan(c[0] + r, c[0] + r, cy, cz);
-        }
+        bool duplicate;
+        if (std::abs(cz - c[2]) == r || std::abs(cy - c[1]) == r)
+          duplicate = scan(x0, x1, cy, cz);  // a face of the ring's cube: the whole row
+        else                                 // inside the cube: only the row's two ends
+          duplicate = (c[0] - r >= 0 && scan(c[0] - r, c[0] - r, cy, cz)) ||
+                      (c[0] + r < g.n(0) && scan(c[0] + r, c[0] + r, cy, cz));
+        if (duplicate) return 0.0;
       }
     const double reach = (static_cast<double>(r) - kEdgeMargin) * g.edge();
     if (reach > 0.0 && best < reach * reach) break;

@@ -32,6 +32,10 @@ struct PointCloud {
   std::size_t n_query = 0;
 };
 
+// Throws std::runtime_error naming the point for an active point with a non-finite coordinate
+// or smoothing length (or h < 0), std::invalid_argument for n_query > n_points, skin < 0 or
+// non-finite, or null arrays. Inactive points' coordinates are never read. out's index array
+// is reused: keeping one list from build to build spares its allocation.
 void build_neighbours(const PointCloud& cloud, double skin, NeighbourList& out);
 
 // The O(N^2) reference the cell list is tested against.
@@ -39,7 +43,8 @@ void brute_force_neighbours(const PointCloud& cloud, double skin, NeighbourList&
 
 // For each point, the distance to the nearest other point of the same group (group[i] equal),
 // or +infinity if it has none: LS-DYNA's initial smoothing length is CSLH x the largest of
-// these over a part.
+// these over a part. group may be null: all points in one group. A non-finite coordinate
+// throws std::runtime_error naming the point.
 std::vector<double> nearest_distances(const double* x, const double* y, const double* z, const std::int32_t* group,
                                       std::size_t n);
 

@@ -16,6 +16,7 @@ struct Points {
   std::vector<double> stress;  // 6 per point, Voigt (xx, yy, zz, xy, yz, zx)
   std::vector<double> minv;    // 9 per point: the inverse of the renormalisation moment M
   std::vector<std::uint8_t> active;  // takes part in the sums
+  std::vector<std::int32_t> part;    // for CONT = 1, which keeps parts apart
 
   void resize(std::size_t count) {
     n = count;
@@ -23,6 +24,7 @@ struct Points {
     stress.resize(6 * count);
     minv.resize(9 * count);
     active.resize(count);
+    part.resize(count);
   }
 };
 

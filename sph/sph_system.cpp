@@ -58,6 +58,7 @@ SphSystem::SphSystem(const model::Model& m, const solver::Setup& setup) : n_(m.p
   const auto& c = m.control_sph;
   form_ = static_cast<Form>(c.form);
   deriv_ = c.deriv;
+  separate_parts_ = c.cont == 1;
   ierod_ = c.ierod;
   ncbs_ = std::max(1, c.ncbs);
   nmneigh_ = c.nmneigh > 0 ? c.nmneigh : 150;
@@ -112,6 +113,7 @@ void SphSystem::gather(const solver::State& s, double t) {
     for (int q = 0; q < 6; ++q) pts_.stress[6 * k + static_cast<std::size_t>(q)] = p.stress[6 * k + static_cast<std::size_t>(q)];
     const auto& ps = part_[static_cast<std::size_t>(p.part[k])];
     pts_.active[k] = p.active[k] && t >= start_ && t >= ps.start;
+    pts_.part[k] = p.part[k];
   }
 }
 
@@ -201,6 +203,8 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
   const double* H = pts_.h.data();
   const double* MS = pts_.mass.data();
   const std::uint8_t* A = pts_.active.data();
+  const std::int32_t* P = pts_.part.data();
+  const bool separate = separate_parts_;
   const double* IH = inverse_h();
 #pragma omp parallel for schedule(dynamic, 256)
   for (long li = 0; li < n; ++li) {
@@ -218,7 +222,7 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
     int count = 0;
     for (auto q = list_.offset[i]; q < list_.offset[i + 1]; ++q) {
       const auto j = static_cast<std::size_t>(list_.index[static_cast<std::size_t>(q)]);
-      if (!A[j]) continue;
+      if (!A[j] || (separate && P[j] != P[i])) continue;
       const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double hk = own || H[j] == hi ? hi : 0.5 * (hi + H[j]);
@@ -337,6 +341,8 @@ void SphSystem::forces(solver::State& s, double dt) {
   const double* R = pts_.rho.data();
   const std::uint8_t* A = pts_.active.data();
   const double* MI = pts_.minv.data();
+  const std::int32_t* P = pts_.part.data();
+  const bool separate = separate_parts_;
   const double* IH = inverse_h();
 #pragma omp parallel for schedule(dynamic, 256)
   for (long li = 0; li < n; ++li) {
@@ -353,7 +359,7 @@ void SphSystem::forces(solver::State& s, double dt) {
     double fx = 0, fy = 0, fz = 0, heat = 0;
     for (auto q = list_.offset[i]; q < list_.offset[i + 1]; ++q) {
       const auto j = static_cast<std::size_t>(list_.index[static_cast<std::size_t>(q)]);
-      if (!A[j]) continue;
+      if (!A[j] || (separate && P[j] != P[i])) continue;
       const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double hj = H[j], hij = 0.5 * (hi + hj);
@@ -397,7 +403,7 @@ void SphSystem::forces(solver::State& s, double dt) {
       // Monaghan-Gingold viscosity on approaching pairs, with the pair's mean h, c and rho.
       const double vdx = (vxi - VX[j]) * dx + (vyi - VY[j]) * dy + (vzi - VZ[j]) * dz;
       if (vdx < 0 && r2 < kSupport * kSupport * hij * hij) {
-        const auto& pj = j < n_ ? part_[static_cast<std::size_t>(p.part[j])] : pi;
+        const auto& pj = part_[static_cast<std::size_t>(P[j])];
         const double alpha = 0.5 * (pi.alpha + pj.alpha), beta = 0.5 * (pi.beta + pj.beta);
         const double mu = hij * vdx / (r2 + 0.01 * hij * hij);
         const double pv = (-alpha * 0.5 * (C[i] + C[j]) * mu + beta * mu * mu) / (0.5 * (R[i] + R[j]));

@@ -68,6 +68,7 @@ class SphSystem {
   std::size_t n_ = 0;
   Form form_ = Form::Standard;
   int deriv_ = 0, ierod_ = 0;
+  bool separate_parts_ = false;  // CONT = 1: particles of different parts do not interact
   long ncbs_ = 1, nmneigh_ = 150;
   double maxv_ = 1e15, death_ = 1e20, start_ = 0;
   const model::Box* box_ = nullptr;

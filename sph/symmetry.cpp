@@ -48,6 +48,7 @@ void Ghosts::mirror(Points& p, std::size_t g) const {
   p.mass[g] = p.mass[s];
   p.c[g] = p.c[s];
   p.active[g] = p.active[s];
+  p.part[g] = p.part[s];
   // Tensors transform as R T R, R = I - 2 n n (its own inverse and transpose).
   double r[3][3];
   for (int a = 0; a < 3; ++a)

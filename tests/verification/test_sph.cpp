@@ -190,7 +190,7 @@ struct AxisHistory {
   double min_gap = INFINITY;  // striker bottom minus target top, next to the axis
 };
 
-AxisHistory strike(bool quarter) {
+AxisHistory strike(bool quarter, int cont = 0) {
   verif::Lattice target, striker;
   target.nx = target.ny = quarter ? 5 : 10;
   target.nz = 6;
@@ -205,7 +205,8 @@ AxisHistory strike(bool quarter) {
   striker.rho = 2.7e-6;
   std::string d = "*KEYWORD\n" + target.deck_text() + striker.deck_text() +
                   verif::sph_part(1, 1, 1, verif::elastic_steel()) +
-                  verif::sph_part(2, 2, 2, verif::elastic(2, 2.7e-6, 70.0, 0.33)) + verif::control_sph(0);
+                  verif::sph_part(2, 2, 2, verif::elastic(2, 2.7e-6, 70.0, 0.33)) + verif::control_sph(0) +
+                  std::to_string(cont) + "\n";
   d += "*CONTROL_TERMINATION\n0.02\n*INITIAL_VELOCITY_NODE\n";
   for (long k = 0; k < striker.count(); ++k) d += std::to_string(striker.first_id + k) + ",0.0,0.0,-50.0\n";
   if (quarter) d += verif::symmetry_plane({0, 0, 0}, {1, 0, 0}) + verif::symmetry_plane({0, 0, 0}, {0, 1, 0});
@@ -256,6 +257,46 @@ TEST(SphSymmetry, QuarterModelWithTwoPlanesFollowsTheWholeModel) {
   EXPECT_LT(*std::min_element(whole.striker.begin(), whole.striker.end()), -0.01);
   EXPECT_GT(whole.min_gap, 0.0);
   EXPECT_GT(quarter.min_gap, 0.0);
+}
+
+// CONT = 1: the parts do not see each other, so the striker flies on through the target at
+// its 50 m/s, undeformed (its own particles all move alike).
+TEST(SphSymmetry, PartsKeptApartByContOneDoNotInteract) {
+  const auto h = strike(true, 1);
+  ASSERT_FALSE(h.striker.empty());
+  const double t_end = 0.02;  // the run ends within a step past it
+  EXPECT_NEAR(h.striker.back(), -50.0 * t_end, 0.02);
+  EXPECT_LT(h.min_gap, 0.05);  // it closed the 1 mm gap that the interacting models keep
+}
+
+// ---------------------------------------------------------------------------------------
+// Time step. A particle's step is h / (c + |v|) (LS-DYNA's SPH step), c the dilatational
+// speed of its material; the run takes TSSFAC x the smallest over particles and elements.
+TEST(SphTimeStep, FirstStepIsTssfacTimesHOverSoundSpeedPlusVelocity) {
+  verif::Lattice cube;
+  cube.nx = cube.ny = cube.nz = 4;
+  const double v = 500.0;
+  std::string d = "*KEYWORD\n" + cube.deck_text() + verif::sph_part(1, 1, 1, verif::elastic_steel()) +
+                  "*CONTROL_TERMINATION\n0.0,1\n*INITIAL_VELOCITY\n0\n" + num(v) + ",0.0,0.0\n";
+  // With a hexahedron of 0.5 mm next to the particles (far enough not to touch them), the
+  // element's step is the smaller and wins.
+  const std::string hex = "*NODE\n9001,20,0,0\n9002,20.5,0,0\n9003,20.5,0.5,0\n9004,20,0.5,0\n"
+                          "9005,20,0,0.5\n9006,20.5,0,0.5\n9007,20.5,0.5,0.5\n9008,20,0.5,0.5\n"
+                          "*ELEMENT_SOLID\n1,2,9001,9002,9003,9004,9005,9006,9007,9008\n"
+                          "*PART\nhex\n2,2,1\n*SECTION_SOLID\n2,1\n";
+  const double c = std::sqrt(verif::plane_wave_modulus() / verif::kRho);
+  for (bool with_hex : {false, true}) {
+    auto r = verif::read_ok(d + (with_hex ? hex : "") + "*END\n");
+    solver::State s;
+    solver::ExplicitSolver solver(r->model, s);
+    verif::Observe obs([](const solver::State&) {});
+    solver.run(obs);
+    // h = CSLH x the largest nearest-neighbour distance (1 mm); the hex: L = V / A_max = 0.5 mm
+    // moving at v too (the initial velocity is for all nodes), L / c for a cube at rest (no
+    // bulk viscosity before the first step).
+    const double expected = with_hex ? 0.9 * 0.5 / c : 0.9 * 1.2 / (c + v);
+    EXPECT_NEAR(s.dt_first, expected, 1e-12 * expected) << (with_hex ? "with the hexahedron" : "particles only");
+  }
 }
 
 // ---------------------------------------------------------------------------------------
