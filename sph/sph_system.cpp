@@ -18,18 +18,6 @@ bool renormalized(Form f) { return f == Form::Renormalized || f == Form::Symmetr
 // formulas I and III); FORM 2 and 3 one symmetric kernel of the pair's mean h (II and IV).
 bool own_h(Form f) { return f == Form::Standard || f == Form::Renormalized; }
 
-// The corrected gradient B g = M^-T g, with minv = M^-1 row-major.
-inline void correct(const double* minv, const double g[3], double out[3]) {
-  for (int b = 0; b < 3; ++b) out[b] = minv[b] * g[0] + minv[3 + b] * g[1] + minv[6 + b] * g[2];
-}
-
-// t . g for a symmetric tensor t in Voigt order.
-inline void apply(const double* t, const double g[3], double out[3]) {
-  out[0] = t[0] * g[0] + t[3] * g[1] + t[5] * g[2];
-  out[1] = t[3] * g[0] + t[1] * g[1] + t[4] * g[2];
-  out[2] = t[5] * g[0] + t[4] * g[1] + t[2] * g[2];
-}
-
 bool invert(const double m[3][3], double* out) {
   const double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1], c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2],
                c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
@@ -318,15 +306,31 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
 void SphSystem::forces(solver::State& s, double dt) {
   auto& p = s.particles;
   const bool renorm = renormalized(form_), own = own_h(form_);
-  // sigma / rho^2 of every point, real and ghost, once.
-  std::vector<double>& sr = scaled_;
-  sr.resize(6 * pts_.n);
+  // Every form is  dv_i/dt = T_i . sum_j m_j f_i(r) x_ij + sum_j m_j f_j(r) T_j . x_ij  (+ viscosity),
+  // with T = sigma / rho^2 (times M^-T for the renormalised forms) and f the kernel gradient
+  // factor at h_i and h_j (own-h forms) or at h_ij for both (symmetric forms): the particle's
+  // own tensor comes out of the sum, and each pair costs one tensor-vector product.
+  std::vector<double>& tt = scaled_;
+  tt.resize(9 * pts_.n);
   const long np = static_cast<long>(pts_.n);
 #pragma omp parallel for schedule(static)
   for (long lj = 0; lj < np; ++lj) {
     const auto j = static_cast<std::size_t>(lj);
     const double inv = 1 / (pts_.rho[j] * pts_.rho[j]);
-    for (std::size_t q = 0; q < 6; ++q) sr[6 * j + q] = pts_.stress[6 * j + q] * inv;
+    const double* sv = &pts_.stress[6 * j];
+    const double sm[3][3] = {{sv[0] * inv, sv[3] * inv, sv[5] * inv},
+                             {sv[3] * inv, sv[1] * inv, sv[4] * inv},
+                             {sv[5] * inv, sv[4] * inv, sv[2] * inv}};
+    double* t = &tt[9 * j];
+    if (renorm) {
+      // (S M^-T)_ab = sum_c S_ac M^-1_bc
+      const double* mi = &pts_.minv[9 * j];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) t[3 * a + b] = sm[a][0] * mi[3 * b] + sm[a][1] * mi[3 * b + 1] + sm[a][2] * mi[3 * b + 2];
+    } else {
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) t[3 * a + b] = sm[a][b];
+    }
   }
   const long n = static_cast<long>(n_);
   const double* X = pts_.x.data();
@@ -340,8 +344,8 @@ void SphSystem::forces(solver::State& s, double dt) {
   const double* C = pts_.c.data();
   const double* R = pts_.rho.data();
   const std::uint8_t* A = pts_.active.data();
-  const double* MI = pts_.minv.data();
   const std::int32_t* P = pts_.part.data();
+  const double* T = tt.data();
   const bool separate = separate_parts_;
   const double* IH = inverse_h();
 #pragma omp parallel for schedule(dynamic, 256)
@@ -353,53 +357,35 @@ void SphSystem::forces(solver::State& s, double dt) {
       p.internal_energy[i] += p.de_internal[i];  // a particle that failed in this pass did its work
       continue;
     }
-    const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i];
-    const double* si = &sr[6 * i];
-    const auto& pi = part_[static_cast<std::size_t>(p.part[i])];
-    double fx = 0, fy = 0, fz = 0, heat = 0;
+    const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
+    const auto& pi = part_[static_cast<std::size_t>(P[i])];
+    double own_x = 0, own_y = 0, own_z = 0;  // sum_j m_j f_i x_ij
+    double fx = 0, fy = 0, fz = 0, heat = 0;  // the neighbours' stress terms and the viscosity
     for (auto q = list_.offset[i]; q < list_.offset[i + 1]; ++q) {
       const auto j = static_cast<std::size_t>(list_.index[static_cast<std::size_t>(q)]);
       if (!A[j] || (separate && P[j] != P[i])) continue;
       const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
-      const double hj = H[j], hij = 0.5 * (hi + hj);
-      const double reach = own ? std::max(hi, hj) : hij;
+      const double hj = H[j];
+      const bool same_h = hj == hi;
+      const double hij = same_h ? hi : 0.5 * (hi + hj);
+      const double reach = own && !same_h ? std::max(hi, hj) : hij;
       if (r2 >= kSupport * kSupport * reach * reach) continue;
       const double r = std::sqrt(r2);
-      const double* sj = &sr[6 * j];
+      const double mj = MS[j];
       // The kernel factors at h_i, h_j and their mean: one evaluation when the two are equal.
-      const double fi = kernel_gradient_factor_inv(r, IH[i]);
-      const double fj = hj == hi ? fi : kernel_gradient_factor_inv(r, IH[j]);
-      const double fs = hj == hi ? fi : kernel_gradient_factor(r, hij);
-      double a[3], b[3];
-      if (own) {
-        double gi[3] = {fi * dx, fi * dy, fi * dz}, gj[3] = {fj * dx, fj * dy, fj * dz};
-        if (renorm) {
-          double ci[3], cj[3];
-          correct(&MI[9 * i], gi, ci);
-          correct(&MI[9 * j], gj, cj);
-          apply(si, ci, a);
-          apply(sj, cj, b);
-        } else {
-          apply(si, gi, a);
-          apply(sj, gj, b);
-        }
-      } else {
-        double g[3] = {fs * dx, fs * dy, fs * dz};
-        if (renorm) {
-          double ci[3], cj[3];
-          correct(&MI[9 * i], g, ci);
-          correct(&MI[9 * j], g, cj);
-          apply(si, ci, a);
-          apply(sj, cj, b);
-        } else {
-          double st[6];
-          for (int k = 0; k < 6; ++k) st[k] = si[k] + sj[k];
-          apply(st, g, a);
-          b[0] = b[1] = b[2] = 0;
-        }
-      }
-      double ax = a[0] + b[0], ay = a[1] + b[1], az = a[2] + b[2];
+      const double fi = kernel_gradient_factor_inv(r, ihi);
+      const double fs = same_h ? fi : kernel_gradient_factor(r, hij);
+      const double f_own = own ? fi : fs;
+      const double f_other = own ? (same_h ? fi : kernel_gradient_factor_inv(r, IH[j])) : fs;
+      const double wo = mj * f_own, wt = mj * f_other;
+      own_x += wo * dx;
+      own_y += wo * dy;
+      own_z += wo * dz;
+      const double* tj = &T[9 * j];
+      fx += wt * (tj[0] * dx + tj[1] * dy + tj[2] * dz);
+      fy += wt * (tj[3] * dx + tj[4] * dy + tj[5] * dz);
+      fz += wt * (tj[6] * dx + tj[7] * dy + tj[8] * dz);
       // Monaghan-Gingold viscosity on approaching pairs, with the pair's mean h, c and rho.
       const double vdx = (vxi - VX[j]) * dx + (vyi - VY[j]) * dy + (vzi - VZ[j]) * dz;
       if (vdx < 0 && r2 < kSupport * kSupport * hij * hij) {
@@ -407,15 +393,17 @@ void SphSystem::forces(solver::State& s, double dt) {
         const double alpha = 0.5 * (pi.alpha + pj.alpha), beta = 0.5 * (pi.beta + pj.beta);
         const double mu = hij * vdx / (r2 + 0.01 * hij * hij);
         const double pv = (-alpha * 0.5 * (C[i] + C[j]) * mu + beta * mu * mu) / (0.5 * (R[i] + R[j]));
-        ax -= pv * fs * dx;
-        ay -= pv * fs * dy;
-        az -= pv * fs * dz;
-        heat += 0.5 * MS[j] * pv * fs * vdx;
+        const double w = mj * pv * fs;
+        fx -= w * dx;
+        fy -= w * dy;
+        fz -= w * dz;
+        heat += 0.5 * w * vdx;
       }
-      fx += MS[j] * ax;
-      fy += MS[j] * ay;
-      fz += MS[j] * az;
     }
+    const double* ti = &T[9 * i];
+    fx += ti[0] * own_x + ti[1] * own_y + ti[2] * own_z;
+    fy += ti[3] * own_x + ti[4] * own_y + ti[5] * own_z;
+    fz += ti[6] * own_x + ti[7] * own_y + ti[8] * own_z;
     const double mi = MS[i];
     f[0] = mi * fx;
     f[1] = mi * fy;

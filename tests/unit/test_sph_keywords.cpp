@@ -527,12 +527,13 @@ TEST(DatabaseHistorySph, AnIdThatIsNoParticleIsNamed) {
 // A public deck that uses them
 
 TEST(SphKeywords, ThePublicIsphDeckIsReadUpToWhatIsNotBuilt) {
-  // pydyna's incompressible-SPH example: its SPH cards are read; what crater refuses besides the
-  // unsupported keywords is the implicit incompressible form.
+  // pydyna's incompressible-SPH example: its SPH cards are read, and what crater refuses in
+  // them is the implicit incompressible form (the deck's other problems are its shells, rigid
+  // parts and materials).
   auto r = read_deck(test::source_path("tests/public_decks/pydyna_isph/test_isph.k"));
   std::vector<std::string> other;
   for (const auto& g : r->diag.all())
-    if (g.message.find("that crater does not support:") == std::string::npos)
+    if (g.keyword.find("SPH") != std::string::npos || g.keyword == "DEFINE_BOX")
       other.push_back("*" + g.keyword + " " + g.field + ": " + g.message);
   EXPECT_EQ(other, (std::vector<std::string>{
                        "*CONTROL_SPH FORM: FORM = 13 is not built in crater yet (FORM 0 (standard), 1 (renormalized), "

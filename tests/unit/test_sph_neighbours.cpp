@@ -53,7 +53,8 @@ std::string difference(const NeighbourList& a, const NeighbourList& b) {
   for (std::size_t i = 0; i + 1 < a.offset.size(); ++i) {
     const std::vector<std::int32_t> ra(a.index.begin() + a.offset[i], a.index.begin() + a.offset[i + 1]);
     const std::vector<std::int32_t> rb(b.index.begin() + b.offset[i], b.index.begin() + b.offset[i + 1]);
-    if (ra != rb) return "row " + std::to_string(i) + ": " + std::to_string(ra.size()) + " vs " + std::to_string(rb.size());
+    if (ra != rb)
+      return "row " + std::to_string(i) + ": " + std::to_string(ra.size()) + " vs " + std::to_string(rb.size());
   }
   if (a.index != b.index) return "index arrays differ past the rows";
   return "";
@@ -106,7 +107,7 @@ TEST(SphNeighbours, LatticeTiesAtTheCutoffAreExcluded) {
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) c.add(i, j, k, 1.0);
   const std::size_t centre = (3 * n + 3) * n + 3;
-  EXPECT_EQ(expect_matches_brute_force(c.view(), 0.0).count(centre), 26u);  // |n|^2 = 1, 2, 3
+  EXPECT_EQ(expect_matches_brute_force(c.view(), 0.0).count(centre), 26u);   // |n|^2 = 1, 2, 3
   EXPECT_EQ(expect_matches_brute_force(c.view(), 1e-9).count(centre), 32u);  // and |n|^2 = 4
   // h = 1.2, skin 0.1: |n|^2 <= 6, 80 neighbours in the interior.
   for (double& h : c.h) h = 1.2;
@@ -212,7 +213,8 @@ TEST(SphNeighbours, SameListsWhateverTheThreadCount) {
   NeighbourList reference;
   omp_set_num_threads(1);
   build_neighbours(c.view(5000), 0.1, reference);
-  const std::vector<double> nearest_reference = nearest_distances(c.x.data(), c.y.data(), c.z.data(), nullptr, c.size());
+  const std::vector<double> nearest_reference =
+      nearest_distances(c.x.data(), c.y.data(), c.z.data(), nullptr, c.size());
   for (int threads : {2, 3}) {
     omp_set_num_threads(threads);
     NeighbourList l;
@@ -283,6 +285,9 @@ TEST(SphNeighbours, NearestDistancesPerGroupMatchBruteForce) {
   for (std::size_t i = 0; i < one.size(); ++i) EXPECT_DOUBLE_EQ(one[i], one_ref[i]) << "point " << i;
 
   EXPECT_TRUE(nearest_distances(nullptr, nullptr, nullptr, nullptr, 0).empty());
+  // Many points at one place, one cell: each search ends at its first duplicate, not after m.
+  const std::vector<double> px(20000, 1.5), py(20000, -2.0), pz(20000, 0.25);
+  for (double di : nearest_distances(px.data(), py.data(), pz.data(), nullptr, px.size())) ASSERT_EQ(di, 0.0);
   c.y[5] = std::numeric_limits<double>::quiet_NaN();
   try {
     nearest_distances(c.x.data(), c.y.data(), c.z.data(), group.data(), c.size());
