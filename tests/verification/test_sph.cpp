@@ -340,6 +340,42 @@ TEST(SphDeactivation, ParticlePushedPastMaxvIsDeactivatedAndTheBooksClose) {
   EXPECT_LT(speed, 1.5 * maxv);
 }
 
+
+// The box of *CONTROL_SPH and its death time DT take particles out the same way: a 2 x 2 x 2
+// cube drifting at 100 m/s along x leaves the box x <= 3 (its front layer at t = 0.015 ms,
+// its back layer at 0.025 ms); with DT = 0.01 every particle goes at the first pass past it.
+TEST(SphDeactivation, LeavingTheBoxAndTheDeathTimeDeactivate) {
+  verif::Lattice cube;
+  cube.nx = cube.ny = cube.nz = 2;
+  const std::string base = "*KEYWORD\n" + cube.deck_text() + verif::sph_part(1, 1, 1, verif::elastic_steel()) +
+                           "*CONTROL_TERMINATION\n0.03\n*INITIAL_VELOCITY\n0\n100.0,0.0,0.0\n";
+  for (bool by_box : {true, false}) {
+    const std::string control = by_box ? "*CONTROL_SPH\n1,5\n*DEFINE_BOX\n5,-1.0,3.0,-1.0,3.0,-1.0,3.0\n"
+                                       : "*CONTROL_SPH\n1,0,0.01\n";
+    auto r = verif::read_ok(base + control + "*END\n");
+    solver::State s;
+    solver::ExplicitSolver solver(r->model, s);
+    std::vector<double> off(8, NAN);
+    verif::Observe obs([&](const solver::State& st) {
+      for (std::size_t k = 0; k < 8; ++k)
+        if (std::isnan(off[k]) && !st.particles.active[k]) off[k] = st.time;
+    });
+    const auto term = solver.run(obs);
+    ASSERT_TRUE(term.normal) << term.message;
+    EXPECT_EQ(solver.deactivations().at(by_box ? "left the box" : "death time"), 8);
+    EXPECT_NEAR(s.energy.eroded_mass, 8 * verif::kRho, 1e-15);
+    EXPECT_NEAR(s.energy.eroded_momentum[0], 8 * verif::kRho * 100.0, 1e-9);
+    for (std::size_t k = 0; k < 8; ++k) {
+      const auto node = static_cast<std::size_t>(s.particles.node[k]);
+      // Where it started: x0 = x(t_end) - 100 t_end, since it flies on unchanged.
+      const double x0 = s.nodes.x[node] - 100.0 * s.time;
+      const double expected = by_box ? (3.0 - x0) / 100.0 : 0.01;
+      EXPECT_GT(off[k], expected - 1e-12) << "particle " << k;
+      EXPECT_LT(off[k], expected + 2 * s.dt) << "particle " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace crater
 

@@ -32,19 +32,25 @@ const CardSpec kCard2{
     "card 2",
     {{.name = "CONT", .type = FieldType::Integer, .range = between(0, 1)},
      {.name = "DERIV", .type = FieldType::Integer, .range = between(0, 1)},
-     {.name = "INI", .type = FieldType::Integer, .range = between(0, 2)},
+     {.name = "INI", .type = FieldType::Integer, .supported = {0, 1},
+      .note = "INI 1 takes SPHINI of *SECTION_SPH, which crater does wherever SPHINI is given (and computes h "
+              "where it is not); INI 2 is not built"},
      {.name = "ISHOW", .type = FieldType::Integer, .flags = NoEffect, .range = between(0, 1),
       .note = "an LS-PrePost display option"},
-     {.name = "IEROD", .type = FieldType::Integer, .range = between(0, 3)},
-     {.name = "ICONT", .type = FieldType::Integer, .range = between(0, 1)},
-     {.name = "IAVIS", .type = FieldType::Integer, .range = between(0, 1)},
+     {.name = "IEROD", .type = FieldType::Integer, .supported = {0, 1},
+      .note = "IEROD 0 (failed particles stay) and 1 (they are deactivated) are built; 2 and 3 are not"},
+     {.name = "ICONT", .type = FieldType::Integer, .flags = NoEffect, .range = between(0, 1),
+      .note = "no contact meets SPH particles yet"},
+     {.name = "IAVIS", .type = FieldType::Integer, .supported = {0},
+      .note = "Monaghan-Gingold viscosity (IAVIS 0) is built; the solid elements' form (1) is not"},
      {.name = "ISYMP", .type = FieldType::Integer, .def = 100, .flags = NoEffect, .range = at_least(0),
       .note = "LS-DYNA's memory for symmetry-plane ghosts; crater allocates ghosts as it needs them"}}};
 
 constexpr const char* kMlsOnly = "used by FORM 12 (moving least squares) only, which is not built";
 const CardSpec kCard3{
     "card 3",
-    {{.name = "ITHK", .type = FieldType::Integer, .range = between(0, 1)},
+    {{.name = "ITHK", .type = FieldType::Integer, .flags = NoEffect, .range = between(0, 1),
+      .note = "no contact meets SPH particles yet"},
      {.name = "ISTAB", .type = FieldType::Integer, .flags = NoEffect, .range = between(0, 1), .note = kMlsOnly},
      {.name = "QL", .def = 0.01, .flags = NoEffect, .note = kMlsOnly},
      {.name = "UNUSED4", .type = FieldType::Text},
