@@ -44,17 +44,18 @@ constexpr double kernel_derivative(double r, double h) {
 // On the inner piece dW/dr = sigma/h^4 q (-3 + 9/4 q), so the q cancels and the factor is
 // sigma/h^5 (-3 + 9/4 q), which tends to -3 / (pi h^5) at r = 0; the outer piece never
 // reaches r = 0, so the division by q there is safe.
-// The same with 1/h given: the pair loops keep 1/h per particle and save the division.
+// The same with 1/h given: the pair loops keep 1/h per particle and save the division. Both
+// pieces are computed and one is selected, without a branch: inside a neighbour loop the
+// two shells come in no predictable order.
 constexpr double kernel_gradient_factor_inv(double r, double inv_h) {
   const double q = r * inv_h;
   const double inv_h2 = inv_h * inv_h;
   const double sigma = std::numbers::inv_pi * inv_h2 * inv_h2 * inv_h;
-  if (q < 1.0) return sigma * (-3.0 + 2.25 * q);
-  if (q < 2.0) {
-    const double t = 2.0 - q;
-    return sigma * -0.75 * t * t / q;
-  }
-  return 0.0;
+  const double t = 2.0 - q;
+  const double inner = -3.0 + 2.25 * q;
+  const double outer = q > 0.0 ? -0.75 * t * t / q : 0.0;
+  const double piece = q < 1.0 ? inner : outer;
+  return q < 2.0 ? sigma * piece : 0.0;
 }
 
 constexpr double kernel_gradient_factor(double r, double h) {

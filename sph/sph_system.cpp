@@ -40,7 +40,135 @@ bool invert(const double m[3][3], double* out) {
 
 constexpr double kIdentity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
+// The neighbour sums of the velocity gradient, sum_j m_j (v_j - v_i) (x) g, and of the
+// renormalisation moment, sum_j m_j (x_j - x_i) (x) g (both still to be divided by rho_i), with
+// the form's choices as template arguments so that the pair loop carries no branch on them.
+template <bool kRenorm, bool kOwn, bool kSeparate>
+void gradient_sums(const Points& pts, const NeighbourList& list, const double* IH, std::size_t i, GradientSums& out) {
+  const double* X = pts.x.data();
+  const double* Y = pts.y.data();
+  const double* Z = pts.z.data();
+  const double* VX = pts.vx.data();
+  const double* VY = pts.vy.data();
+  const double* VZ = pts.vz.data();
+  const double* H = pts.h.data();
+  const double* MS = pts.mass.data();
+  const std::uint8_t* A = pts.active.data();
+  const std::int32_t* P = pts.part.data();
+  const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
+  double l00 = 0, l01 = 0, l02 = 0, l10 = 0, l11 = 0, l12 = 0, l20 = 0, l21 = 0, l22 = 0;
+  double m00 = 0, m01 = 0, m02 = 0, m10 = 0, m11 = 0, m12 = 0, m20 = 0, m21 = 0, m22 = 0;
+  int count = 0;
+  for (auto q = list.offset[i]; q < list.offset[i + 1]; ++q) {
+    const auto j = static_cast<std::size_t>(list.index[static_cast<std::size_t>(q)]);
+    if (!A[j]) continue;
+    if (kSeparate && P[j] != P[i]) continue;
+    const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double hk = kOwn || H[j] == hi ? hi : 0.5 * (hi + H[j]);
+    if (r2 >= kSupport * kSupport * hk * hk) continue;
+    ++count;
+    const double ihk = kOwn || hk == hi ? ihi : 1 / hk;
+    const double f = kernel_gradient_factor_inv(std::sqrt(r2), ihk) * MS[j];
+    const double gx = f * dx, gy = f * dy, gz = f * dz;
+    const double ux = VX[j] - vxi, uy = VY[j] - vyi, uz = VZ[j] - vzi;
+    l00 += ux * gx, l01 += ux * gy, l02 += ux * gz;
+    l10 += uy * gx, l11 += uy * gy, l12 += uy * gz;
+    l20 += uz * gx, l21 += uz * gy, l22 += uz * gz;
+    if (kRenorm) {
+      m00 -= dx * gx, m01 -= dx * gy, m02 -= dx * gz;
+      m10 -= dy * gx, m11 -= dy * gy, m12 -= dy * gz;
+      m20 -= dz * gx, m21 -= dz * gy, m22 -= dz * gz;
+    }
+  }
+  out = {{{l00, l01, l02}, {l10, l11, l12}, {l20, l21, l22}}, {{m00, m01, m02}, {m10, m11, m12}, {m20, m21, m22}}, count};
+}
+
+// The neighbour sums of the momentum equation: sum_j m_j f_i x_ij (which the particle's own
+// tensor multiplies afterwards), the neighbours' stress terms sum_j m_j f_j T_j . x_ij and the
+// viscous force, with the viscous heating; the form's choices are template arguments.
+template <bool kOwn, bool kSeparate>
+void momentum_sums(const Points& pts, const NeighbourList& list, const double* IH, const double* T,
+                   const SphPartSetup* parts, std::size_t i, MomentumSums& out) {
+  const double* X = pts.x.data();
+  const double* Y = pts.y.data();
+  const double* Z = pts.z.data();
+  const double* VX = pts.vx.data();
+  const double* VY = pts.vy.data();
+  const double* VZ = pts.vz.data();
+  const double* H = pts.h.data();
+  const double* MS = pts.mass.data();
+  const double* C = pts.c.data();
+  const double* R = pts.rho.data();
+  const std::uint8_t* A = pts.active.data();
+  const std::int32_t* P = pts.part.data();
+  const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
+  const SphPartSetup& pi = parts[P[i]];
+  double own_x = 0, own_y = 0, own_z = 0;  // sum_j m_j f_i x_ij
+  double fx = 0, fy = 0, fz = 0, heat = 0;  // the neighbours' stress terms and the viscosity
+  for (auto q = list.offset[i]; q < list.offset[i + 1]; ++q) {
+    const auto j = static_cast<std::size_t>(list.index[static_cast<std::size_t>(q)]);
+    if (!A[j]) continue;
+    if (kSeparate && P[j] != P[i]) continue;
+    const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double hj = H[j];
+    const bool same_h = hj == hi;
+    const double hij = same_h ? hi : 0.5 * (hi + hj);
+    const double reach = kOwn && !same_h ? std::max(hi, hj) : hij;
+    if (r2 >= kSupport * kSupport * reach * reach) continue;
+    const double r = std::sqrt(r2);
+    const double mj = MS[j];
+    // The kernel factors at h_i, h_j and their mean: one evaluation when the two are equal.
+    const double fi = kernel_gradient_factor_inv(r, ihi);
+    double fs = fi, f_own = fi, f_other = fi;
+    if (!same_h) [[unlikely]] {
+      fs = kernel_gradient_factor(r, hij);
+      f_own = kOwn ? fi : fs;
+      f_other = kOwn ? kernel_gradient_factor_inv(r, IH[j]) : fs;
+    }
+    const double wo = mj * f_own, wt = mj * f_other;
+    own_x += wo * dx;
+    own_y += wo * dy;
+    own_z += wo * dz;
+    const double* tj = &T[9 * j];
+    fx += wt * (tj[0] * dx + tj[1] * dy + tj[2] * dz);
+    fy += wt * (tj[3] * dx + tj[4] * dy + tj[5] * dz);
+    fz += wt * (tj[6] * dx + tj[7] * dy + tj[8] * dz);
+    // Monaghan-Gingold viscosity on approaching pairs, with the pair's mean h, c and rho.
+    const double vdx = (vxi - VX[j]) * dx + (vyi - VY[j]) * dy + (vzi - VZ[j]) * dz;
+    if (vdx < 0 && r2 < kSupport * kSupport * hij * hij) {
+      const SphPartSetup& pj = parts[P[j]];
+      const double alpha = 0.5 * (pi.alpha + pj.alpha), beta = 0.5 * (pi.beta + pj.beta);
+      const double mu = hij * vdx / (r2 + 0.01 * hij * hij);
+      const double pv = (-alpha * 0.5 * (C[i] + C[j]) * mu + beta * mu * mu) / (0.5 * (R[i] + R[j]));
+      const double w = mj * pv * fs;
+      fx -= w * dx;
+      fy -= w * dy;
+      fz -= w * dz;
+      heat += 0.5 * w * vdx;
+    }
+  }
+  out = {{own_x, own_y, own_z}, {fx, fy, fz}, heat};
+}
+
 }  // namespace
+
+SphSystem::MomentumSumsFn SphSystem::pick_momentum_sums() const {
+  const bool own = own_h(form_), sep = separate_parts_;
+  static constexpr MomentumSumsFn kTable[4] = {momentum_sums<false, false>, momentum_sums<false, true>,
+                                              momentum_sums<true, false>, momentum_sums<true, true>};
+  return kTable[2 * own + sep];
+}
+
+SphSystem::GradientSumsFn SphSystem::pick_gradient_sums() const {
+  const bool renorm = renormalized(form_), own = own_h(form_), sep = separate_parts_;
+  static constexpr GradientSumsFn kTable[8] = {
+      gradient_sums<false, false, false>, gradient_sums<false, false, true>, gradient_sums<false, true, false>,
+      gradient_sums<false, true, true>,   gradient_sums<true, false, false>,  gradient_sums<true, false, true>,
+      gradient_sums<true, true, false>,   gradient_sums<true, true, true>};
+  return kTable[4 * renorm + 2 * own + sep];
+}
 
 SphSystem::SphSystem(const model::Model& m, const solver::Setup& setup) : n_(m.particles.size()) {
   const auto& c = m.control_sph;
@@ -54,6 +182,8 @@ SphSystem::SphSystem(const model::Model& m, const solver::Setup& setup) : n_(m.p
   death_ = c.death;
   start_ = c.start;
   if (c.box != model::kNone) box_ = &m.boxes[static_cast<std::size_t>(c.box)];
+  gradient_sums_ = pick_gradient_sums();
+  momentum_sums_ = pick_momentum_sums();
   for (std::size_t k = 0; k < m.parts.size(); ++k) {
     const auto& part = m.parts[k];
     SphPartSetup ps;
@@ -180,19 +310,13 @@ SphPassReport SphSystem::pass(const std::vector<solver::PartSetup>& parts, solve
 
 void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::State& s, double dt) {
   auto& p = s.particles;
-  const bool renorm = renormalized(form_), own = own_h(form_);
+  const bool renorm = renormalized(form_);
   const long n = static_cast<long>(n_);
-  const double* X = pts_.x.data();
-  const double* Y = pts_.y.data();
-  const double* Z = pts_.z.data();
   const double* VX = pts_.vx.data();
   const double* VY = pts_.vy.data();
   const double* VZ = pts_.vz.data();
   const double* H = pts_.h.data();
   const double* MS = pts_.mass.data();
-  const std::uint8_t* A = pts_.active.data();
-  const std::int32_t* P = pts_.part.data();
-  const bool separate = separate_parts_;
   const double* IH = inverse_h();
 #pragma omp parallel for schedule(dynamic, 256)
   for (long li = 0; li < n; ++li) {
@@ -204,31 +328,16 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
       for (int q = 0; q < 9; ++q) pts_.minv[9 * i + static_cast<std::size_t>(q)] = kIdentity[q];
       continue;
     }
-    const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i];
+    const double vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i];
     const double inv_rho = 1 / p.rho[i];
-    double l[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, mm[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    int count = 0;
-    for (auto q = list_.offset[i]; q < list_.offset[i + 1]; ++q) {
-      const auto j = static_cast<std::size_t>(list_.index[static_cast<std::size_t>(q)]);
-      if (!A[j] || (separate && P[j] != P[i])) continue;
-      const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      const double hk = own || H[j] == hi ? hi : 0.5 * (hi + H[j]);
-      if (r2 >= kSupport * kSupport * hk * hk) continue;
-      ++count;
-      const double ihk = hk == hi ? IH[i] : 1 / hk;
-      const double f = kernel_gradient_factor_inv(std::sqrt(r2), ihk) * MS[j] * inv_rho;
-      const double g[3] = {f * dx, f * dy, f * dz};
-      const double dv[3] = {VX[j] - vxi, VY[j] - vyi, VZ[j] - vzi};
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) l[a][b] += dv[a] * g[b];
-      if (renorm) {
-        const double dxj[3] = {-dx, -dy, -dz};
-        for (int a = 0; a < 3; ++a)
-          for (int b = 0; b < 3; ++b) mm[a][b] += dxj[a] * g[b];
-      }
-    }
+    GradientSums sums;
+    gradient_sums_(pts_, list_, IH, i, sums);
+    auto& l = sums.l;
+    auto& mm = sums.m;
+    const int count = sums.count;
     p.neighbours[i] = count;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) l[a][b] *= inv_rho, mm[a][b] *= inv_rho;
     double* minv = &pts_.minv[9 * i];
     if (!(renorm && invert(mm, minv)))
       for (int q = 0; q < 9; ++q) minv[q] = kIdentity[q];
@@ -305,7 +414,7 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
 
 void SphSystem::forces(solver::State& s, double dt) {
   auto& p = s.particles;
-  const bool renorm = renormalized(form_), own = own_h(form_);
+  const bool renorm = renormalized(form_);
   // Every form is  dv_i/dt = T_i . sum_j m_j f_i(r) x_ij + sum_j m_j f_j(r) T_j . x_ij  (+ viscosity),
   // with T = sigma / rho^2 (times M^-T for the renormalised forms) and f the kernel gradient
   // factor at h_i and h_j (own-h forms) or at h_ij for both (symmetric forms): the particle's
@@ -333,20 +442,9 @@ void SphSystem::forces(solver::State& s, double dt) {
     }
   }
   const long n = static_cast<long>(n_);
-  const double* X = pts_.x.data();
-  const double* Y = pts_.y.data();
-  const double* Z = pts_.z.data();
-  const double* VX = pts_.vx.data();
-  const double* VY = pts_.vy.data();
-  const double* VZ = pts_.vz.data();
-  const double* H = pts_.h.data();
   const double* MS = pts_.mass.data();
-  const double* C = pts_.c.data();
-  const double* R = pts_.rho.data();
   const std::uint8_t* A = pts_.active.data();
-  const std::int32_t* P = pts_.part.data();
   const double* T = tt.data();
-  const bool separate = separate_parts_;
   const double* IH = inverse_h();
 #pragma omp parallel for schedule(dynamic, 256)
   for (long li = 0; li < n; ++li) {
@@ -357,49 +455,11 @@ void SphSystem::forces(solver::State& s, double dt) {
       p.internal_energy[i] += p.de_internal[i];  // a particle that failed in this pass did its work
       continue;
     }
-    const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
-    const auto& pi = part_[static_cast<std::size_t>(P[i])];
-    double own_x = 0, own_y = 0, own_z = 0;  // sum_j m_j f_i x_ij
-    double fx = 0, fy = 0, fz = 0, heat = 0;  // the neighbours' stress terms and the viscosity
-    for (auto q = list_.offset[i]; q < list_.offset[i + 1]; ++q) {
-      const auto j = static_cast<std::size_t>(list_.index[static_cast<std::size_t>(q)]);
-      if (!A[j] || (separate && P[j] != P[i])) continue;
-      const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      const double hj = H[j];
-      const bool same_h = hj == hi;
-      const double hij = same_h ? hi : 0.5 * (hi + hj);
-      const double reach = own && !same_h ? std::max(hi, hj) : hij;
-      if (r2 >= kSupport * kSupport * reach * reach) continue;
-      const double r = std::sqrt(r2);
-      const double mj = MS[j];
-      // The kernel factors at h_i, h_j and their mean: one evaluation when the two are equal.
-      const double fi = kernel_gradient_factor_inv(r, ihi);
-      const double fs = same_h ? fi : kernel_gradient_factor(r, hij);
-      const double f_own = own ? fi : fs;
-      const double f_other = own ? (same_h ? fi : kernel_gradient_factor_inv(r, IH[j])) : fs;
-      const double wo = mj * f_own, wt = mj * f_other;
-      own_x += wo * dx;
-      own_y += wo * dy;
-      own_z += wo * dz;
-      const double* tj = &T[9 * j];
-      fx += wt * (tj[0] * dx + tj[1] * dy + tj[2] * dz);
-      fy += wt * (tj[3] * dx + tj[4] * dy + tj[5] * dz);
-      fz += wt * (tj[6] * dx + tj[7] * dy + tj[8] * dz);
-      // Monaghan-Gingold viscosity on approaching pairs, with the pair's mean h, c and rho.
-      const double vdx = (vxi - VX[j]) * dx + (vyi - VY[j]) * dy + (vzi - VZ[j]) * dz;
-      if (vdx < 0 && r2 < kSupport * kSupport * hij * hij) {
-        const auto& pj = part_[static_cast<std::size_t>(P[j])];
-        const double alpha = 0.5 * (pi.alpha + pj.alpha), beta = 0.5 * (pi.beta + pj.beta);
-        const double mu = hij * vdx / (r2 + 0.01 * hij * hij);
-        const double pv = (-alpha * 0.5 * (C[i] + C[j]) * mu + beta * mu * mu) / (0.5 * (R[i] + R[j]));
-        const double w = mj * pv * fs;
-        fx -= w * dx;
-        fy -= w * dy;
-        fz -= w * dz;
-        heat += 0.5 * w * vdx;
-      }
-    }
+    MomentumSums ms;
+    momentum_sums_(pts_, list_, IH, T, part_.data(), i, ms);
+    const double own_x = ms.own[0], own_y = ms.own[1], own_z = ms.own[2];
+    double fx = ms.f[0], fy = ms.f[1], fz = ms.f[2];
+    const double heat = ms.heat;
     const double* ti = &T[9 * i];
     fx += ti[0] * own_x + ti[1] * own_y + ti[2] * own_z;
     fy += ti[3] * own_x + ti[4] * own_y + ti[5] * own_z;

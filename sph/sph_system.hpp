@@ -31,6 +31,20 @@ struct SphPartSetup {
   double alpha = 0.06, beta = 1.5;  // artificial viscosity: linear (Q2) and quadratic (Q1)
 };
 
+// A particle's neighbour sums for its velocity gradient (l) and renormalisation moment (m).
+struct GradientSums {
+  double l[3][3];
+  double m[3][3];
+  int count;  // neighbours inside the support
+};
+
+// A particle's neighbour sums for its momentum equation.
+struct MomentumSums {
+  double own[3];  // sum_j m_j f_i x_ij
+  double f[3];    // sum_j m_j f_j T_j . x_ij and the viscous force
+  double heat;    // viscous heating rate, per unit mass of the particle
+};
+
 struct SphPassReport {
   long overfull = -1;  // a particle with more than NMNEIGH neighbours, or -1
   long count = 0;      // its neighbours
@@ -65,6 +79,13 @@ class SphSystem {
   void kinematics(const std::vector<solver::PartSetup>& parts, solver::State& s, double dt);
   void forces(solver::State& s, double dt);
 
+  using GradientSumsFn = void (*)(const Points&, const NeighbourList&, const double*, std::size_t, GradientSums&);
+  GradientSumsFn pick_gradient_sums() const;
+  GradientSumsFn gradient_sums_ = nullptr;
+  using MomentumSumsFn = void (*)(const Points&, const NeighbourList&, const double*, const double*,
+                                  const SphPartSetup*, std::size_t, MomentumSums&);
+  MomentumSumsFn pick_momentum_sums() const;
+  MomentumSumsFn momentum_sums_ = nullptr;
   std::size_t n_ = 0;
   Form form_ = Form::Standard;
   int deriv_ = 0, ierod_ = 0;

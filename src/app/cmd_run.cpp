@@ -37,10 +37,7 @@ class Progress : public solver::StepObserver {
         restart_every_(restart_every), write_restart_(std::move(write_restart)), states_seen_(out.states_written()) {}
   void on_step(const solver::State& s) override {
     out_.on_step(s);
-    if (out_.states_written() != states_seen_) {
-      states_seen_ = out_.states_written();
-      if (s.particles.n > 0) state_line(s);
-    }
+    note_state(s);
     if (restart_every_ > 0 && s.cycle > 0 && s.cycle % restart_every_ == 0) write_restart_();
     const double wall = std::chrono::duration<double>(Clock::now() - t0_).count();
     const double frac = end_ > 0 ? s.time / end_ : 1;
@@ -58,13 +55,13 @@ class Progress : public solver::StepObserver {
       std::fprintf(stderr, "%s\n", buf);
     }
   }
-  void end() {
-    if (tty_ && !quiet_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  // One line per state: how many particles are still computed and how full their kernels are.
-  void state_line(const solver::State& s) {
+  // After the outputs wrote: one line per new state, with how many particles are still
+  // computed and how full their kernels are (also for the last state, which RunOutputs::finish
+  // may force outside the loop).
+  void note_state(const solver::State& s) {
+    if (out_.states_written() == states_seen_) return;
+    states_seen_ = out_.states_written();
+    if (s.particles.n == 0) return;
     const auto st = io::particle_stats(s.particles);
     char buf[200];
     std::snprintf(buf, sizeof buf, "state %zu at t=%.4e: particles active %zu/%zu, neighbours min %ld mean %.1f max %ld",
@@ -75,7 +72,11 @@ class Progress : public solver::StepObserver {
     if (tty_) std::fprintf(stderr, "\r\033[K%s\n", buf);
     else std::fprintf(stderr, "%s\n", buf);
   }
+  void end() {
+    if (tty_ && !quiet_) std::fprintf(stderr, "\n");
+  }
 
+ private:
   using Clock = std::chrono::steady_clock;
   io::RunOutputs& out_;
   std::FILE* log_;
@@ -212,7 +213,10 @@ int run(const std::vector<std::string>& args) {
   // The restart goes first, so that extending a finished run continues the outputs as an
   // uninterrupted longer run would; a stopped run writes no extra final rows.
   if (term.normal) save();
-  if (term.normal && term.reason != "stopped") outputs.finish(state);
+  if (term.normal && term.reason != "stopped") {
+    outputs.finish(state);
+    progress.note_state(state);
+  }
   if (term.reason == "stopped") std::filesystem::remove(stop_file);
   progress.end();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

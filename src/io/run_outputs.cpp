@@ -232,8 +232,10 @@ void RunOutputs::write_sphout(const solver::State& s) {
   for (auto idx : m_.outputs.history_particles) {
     const auto k = static_cast<std::size_t>(o.particle_of_model[static_cast<std::size_t>(idx)]);
     const double* sg = &p.stress[6 * k];
+    // + 0.0: a stress-free particle has pressure 0, not -0.
+    const double pressure = -(sg[0] + sg[1] + sg[2]) / 3 + 0.0;
     sphout_.file->row({s.time, static_cast<double>(m_.particles.node_id[static_cast<std::size_t>(idx)]), p.rho[k], p.h[k],
-                       -(sg[0] + sg[1] + sg[2]) / 3, sg[0], sg[1], sg[2], sg[3], sg[4], sg[5], p.plastic_strain[k],
+                       pressure, sg[0], sg[1], sg[2], sg[3], sg[4], sg[5], p.plastic_strain[k],
                        static_cast<double>(p.neighbours[k]), static_cast<double>(p.active[k])});
   }
   sphout_.file->flush();

@@ -64,15 +64,6 @@ Fill at_particle_nodes(Fill node_fill, int components) {
 
 }  // namespace
 
-std::size_t count_at(const solver::State& s, At at) {
-  switch (at) {
-    case At::Node: return s.nodes.n;
-    case At::Element: return s.hexes.n;
-    case At::Particle: return s.particles.n;
-  }
-  return 0;
-}
-
 std::vector<StateField> state_fields(const model::Model& m, const solver::Setup& setup) {
   std::vector<StateField> f;
   const auto* mm = &m;

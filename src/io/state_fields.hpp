@@ -31,7 +31,4 @@ struct StateField {
 
 std::vector<StateField> state_fields(const model::Model& m, const solver::Setup& setup);
 
-// The number of points a field at `at` has in `s`.
-std::size_t count_at(const solver::State& s, At at);
-
 }  // namespace crater::io

@@ -292,6 +292,14 @@ TEST(ControlSph, AbsentGivesLsDynasDefaults) {
   EXPECT_EQ(c.box, kNone);
 }
 
+// LS-DYNA values the solver does not build are refused by name, not read and ignored.
+TEST(ControlSph, ValuesTheSolverDoesNotBuildAreRefused) {
+  auto r = read_text(sph_deck("*CONTROL_SPH\n1\n0,0,2,0,3,0,1\n"));
+  EXPECT_NE(r.messages.find("field INI: INI = 2 is not built in crater yet"), std::string::npos) << r.messages;
+  EXPECT_NE(r.messages.find("field IEROD: IEROD = 3 is not built in crater yet"), std::string::npos) << r.messages;
+  EXPECT_NE(r.messages.find("field IAVIS: IAVIS = 1 is not built in crater yet"), std::string::npos) << r.messages;
+}
+
 TEST(ControlSph, ThreeCardsOfFields) {
   auto r = read_text(sph_deck(
       "*DEFINE_BOX\n7,-10,10,-10,10,-10,10\n"
@@ -299,7 +307,7 @@ TEST(ControlSph, ThreeCardsOfFields) {
       "$    ncbs     boxid        dt      idim   nmneigh      form     start      maxv\n"
       "         5         7      0.05         3       300         3      1e-41.00000E10\n"
       "$    cont     deriv       ini     ishow     ierod     icont     iavis     isymp\n"
-      "         1         1         2         1         3         1         1        20\n"
+      "         1         1         1         1         1         1         0        20\n"
       "$    ithk     istab        ql    unused   sphsort    ishift\n"
       "         1         1      0.02                   1         0\n"));
   EXPECT_EQ(r.messages, "");
@@ -316,11 +324,11 @@ TEST(ControlSph, ThreeCardsOfFields) {
   EXPECT_DOUBLE_EQ(c.maxv, 1e10);
   EXPECT_EQ(c.cont, 1);
   EXPECT_EQ(c.deriv, 1);
-  EXPECT_EQ(c.ini, 2);
+  EXPECT_EQ(c.ini, 1);
   EXPECT_EQ(c.ishow, 1);
-  EXPECT_EQ(c.ierod, 3);
+  EXPECT_EQ(c.ierod, 1);
   EXPECT_EQ(c.icont, 1);
-  EXPECT_EQ(c.iavis, 1);
+  EXPECT_EQ(c.iavis, 0);
   EXPECT_EQ(c.isymp, 20);
   EXPECT_EQ(c.ithk, 1);
   EXPECT_EQ(c.loc.line, 40);

@@ -10,6 +10,8 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <set>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -67,6 +69,147 @@ TEST(States, VtkFilesOpenWithVtksReaderAndHoldTheFields) {
   auto* pid = g->GetCellData()->GetArray("part_id");
   for (int e = 0; e < 2; ++e) EXPECT_EQ(eid->GetComponent(e, 0), pid->GetComponent(e, 0));
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "states_000000.vtu.tmp"));
+  // No particles, no particle series.
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "particles.pvd"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "particles_000000.vtu"));
+}
+
+// The cube beside a 3 x 3 x 3 lattice of MAT_PLASTIC_KINEMATIC particles (part 2, ids 101-127,
+// at x, y, z = 3..5 mm), its bottom layer moving up: a few cycles of a mixed model.
+struct ParticleFixture {
+  static std::string deck_text() {
+    std::string v = "*INITIAL_VELOCITY_NODE\n";
+    for (int id = 101; id <= 109; ++id) v += std::to_string(id) + ",0.0,0.0,10.0\n";
+    return test::cube_deck("*MAT_PLASTIC_KINEMATIC\n2,7.85e-6,210.,0.3,0.4\n*PART\nlattice\n2,2,2\n*SECTION_SPH\n2\n" +
+                           test::sph_lattice(3, 2, "7.85e-6", 101, 3.0) + v + "*CONTROL_TERMINATION\n1.0,5\n");
+  }
+  test::ReadText deck = test::read_text(deck_text());
+  solver::State s;
+  std::unique_ptr<solver::ExplicitSolver> solver;
+  ParticleFixture() {
+    solver = std::make_unique<solver::ExplicitSolver>(deck->model, s);
+    solver::StepObserver none;
+    solver->run(none);
+  }
+  // The deck id of a particle (its node's id).
+  long long id(std::size_t k) const {
+    const auto i = static_cast<std::size_t>(s.particles.node[k]);
+    return deck->model.nodes.id[static_cast<std::size_t>(solver->setup().order.model_of_node[i])];
+  }
+};
+
+TEST(States, VtkParticlesAreVerticesWithTheParticleFields) {
+  ParticleFixture fx;
+  ASSERT_EQ(fx.deck.messages, "");
+  ASSERT_EQ(fx.s.particles.n, 27u);
+  test::TempDir dir;
+  VtkStates vtk(dir.path().string(), "states", state_fields(fx.deck->model, fx.solver->setup()));
+  vtk.write(fx.s);
+  vtk.write(fx.s);
+  for (const char* f : {"particles.pvd", "particles_000000.vtu", "particles_000001.vtu", "states.pvd"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
+  // The hexahedra's file: every node a point, the one hex a cell, no particle fields.
+  auto hex_reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  hex_reader->SetFileName((dir.path() / "states_000001.vtu").c_str());
+  hex_reader->Update();
+  vtkUnstructuredGrid* hg = hex_reader->GetOutput();
+  EXPECT_EQ(hg->GetNumberOfPoints(), 8 + 27);
+  EXPECT_EQ(hg->GetNumberOfCells(), 1);
+  EXPECT_EQ(hg->GetPointData()->GetArray("density"), nullptr);
+
+  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  reader->SetFileName((dir.path() / "particles_000001.vtu").c_str());
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  ASSERT_EQ(g->GetNumberOfPoints(), 27);
+  ASSERT_EQ(g->GetNumberOfCells(), 27);
+  for (vtkIdType c = 0; c < 27; ++c) EXPECT_EQ(g->GetCellType(c), VTK_VERTEX);
+  auto* pd = g->GetPointData();
+  for (const char* name : {"particle_id", "part_id", "active", "displacement", "velocity", "acceleration", "density", "h",
+                           "neighbours", "stress", "pressure", "von_mises", "effective_plastic_strain", "back_stress_xx"})
+    EXPECT_NE(pd->GetArray(name), nullptr) << name;
+  const auto& p = fx.s.particles;
+  const auto& nd = fx.s.nodes;
+  std::set<long long> ids;
+  for (vtkIdType k = 0; k < 27; ++k) {
+    const auto uk = static_cast<std::size_t>(k);
+    const auto i = static_cast<std::size_t>(p.node[uk]);
+    double x[3];
+    g->GetPoint(k, x);
+    EXPECT_EQ(x[0], nd.x[i]);
+    EXPECT_EQ(x[2], nd.z[i]);
+    EXPECT_EQ(pd->GetArray("particle_id")->GetComponent(k, 0), static_cast<double>(fx.id(uk)));
+    ids.insert(static_cast<long long>(pd->GetArray("particle_id")->GetComponent(k, 0)));
+    EXPECT_EQ(pd->GetArray("part_id")->GetComponent(k, 0), 2);
+    EXPECT_EQ(pd->GetArray("active")->GetComponent(k, 0), p.active[uk]);
+    EXPECT_EQ(pd->GetArray("density")->GetComponent(k, 0), p.rho[uk]);
+    EXPECT_EQ(pd->GetArray("h")->GetComponent(k, 0), p.h[uk]);
+    EXPECT_EQ(pd->GetArray("neighbours")->GetComponent(k, 0), p.neighbours[uk]);
+    EXPECT_EQ(pd->GetArray("velocity")->GetComponent(k, 2), nd.vz[i]);
+    EXPECT_EQ(pd->GetArray("effective_plastic_strain")->GetComponent(k, 0), p.plastic_strain[uk]);
+    const double* sg = &p.stress[6 * uk];
+    for (int c = 0; c < 6; ++c) EXPECT_EQ(pd->GetArray("stress")->GetComponent(k, c), sg[c]);
+    EXPECT_DOUBLE_EQ(pd->GetArray("pressure")->GetComponent(k, 0), -(sg[0] + sg[1] + sg[2]) / 3);
+  }
+  EXPECT_EQ(ids.size(), 27u);
+  EXPECT_EQ(*ids.begin(), 101);
+  EXPECT_EQ(*ids.rbegin(), 127);
+  // The run moved the lattice: the fields are the state's, not the initial ones.
+  double vz_max = 0, szz_min = 0;
+  for (std::size_t k = 0; k < 27; ++k) {
+    vz_max = std::max(vz_max, nd.vz[static_cast<std::size_t>(p.node[k])]);
+    szz_min = std::min(szz_min, p.stress[6 * k + 2]);
+  }
+  EXPECT_GT(vz_max, 0);
+  EXPECT_LT(szz_min, 0);
+}
+
+// states.h5: the particle fields in each state's `particles` group, the hex fields where they
+// were; read back with the HDF5 library and with h5py.
+TEST(States, Hdf5HoldsTheParticlesInTheirGroup) {
+  ParticleFixture fx;
+  test::TempDir dir;
+  const auto path = (dir.path() / "states.h5").string();
+  {
+    Hdf5States h5(path, state_fields(fx.deck->model, fx.solver->setup()), "mm ms kg");
+    h5.write(fx.s);
+  }
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  auto read = [f](const char* name) {
+    std::vector<double> v;
+    const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    if (d < 0) return v;
+    const hid_t space = H5Dget_space(d);
+    v.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Sclose(space);
+    H5Dclose(d);
+    return v;
+  };
+  const auto& p = fx.s.particles;
+  EXPECT_EQ(read("/state_000000/particles/density"), p.rho);
+  EXPECT_EQ(read("/state_000000/particles/stress"), p.stress);
+  const auto nb = read("/state_000000/particles/neighbours");
+  ASSERT_EQ(nb.size(), 27u);
+  for (std::size_t k = 0; k < 27; ++k) EXPECT_EQ(nb[k], p.neighbours[k]);
+  const auto xyz = read("/state_000000/particles/coordinates");
+  ASSERT_EQ(xyz.size(), 81u);
+  EXPECT_EQ(xyz[3 * 5 + 1], fx.s.nodes.y[static_cast<std::size_t>(p.node[5])]);
+  EXPECT_EQ(read("/state_000000/particles/back_stress_xx").size(), 27u);
+  EXPECT_EQ(read("/state_000000/stress"), fx.s.hexes.stress);  // the hex's, unchanged
+  H5Fclose(f);
+  long sum = 0;
+  for (auto c : p.neighbours) sum += c;
+  const std::string cmd = "/usr/bin/python3 -c \"import h5py, sys; g = h5py.File(sys.argv[1], 'r')['state_000000/particles']; "
+                          "print(int(g['neighbours'][:].sum()), g['stress'].shape, int(g['particle_id'][:].max()))\" '" +
+                          path + "' 2>&1";
+  FILE* py = popen(cmd.c_str(), "r");
+  ASSERT_NE(py, nullptr);
+  char buf[256] = {0};
+  const std::string out = std::fgets(buf, sizeof buf, py) ? buf : "";
+  ASSERT_EQ(pclose(py), 0) << out;
+  EXPECT_EQ(out, std::to_string(sum) + " (27, 6) 127\n");
 }
 
 TEST(States, Hdf5HoldsTheSameValues) {
