@@ -24,7 +24,7 @@ void build_particles(const model::Model& m, const solver::Setup& setup, solver::
     p.part[k] = m.particles.part[mp];
     const auto& ps = setup.parts[static_cast<std::size_t>(p.part[k])];
     const double rho0 = ps.material->reference_density();
-    mass[k] = m.particles.is_volume[mp] ? std::fabs(m.particles.mass[mp]) * rho0 : m.particles.mass[mp];
+    mass[k] = m.particles.mass_of(mp, rho0);
     p.history_offset[k] = hist;
     hist += ps.history;
   }

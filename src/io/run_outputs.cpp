@@ -77,7 +77,7 @@ RunOutputs::RunOutputs(const std::string& dir, const model::Model& m, const solv
   for (std::size_t k = 0; k < sph.size(); ++k) {
     const auto mp = static_cast<std::size_t>(order.model_of_particle[k]);
     const double rho0 = solver.setup().parts[static_cast<std::size_t>(sph.part[mp])].material->reference_density();
-    particle_mass_[k] = sph.is_volume[mp] ? std::fabs(sph.mass[mp]) * rho0 : sph.mass[mp];
+    particle_mass_[k] = sph.mass_of(mp, rho0);
   }
   if (o.d3plot.requested) {
     // DT, or the curve LCDT (interval against time), or NPLTC states over the run.
@@ -166,16 +166,16 @@ void RunOutputs::write_matsum(const solver::State& s) {
     mass[p] += h.mass[e];
     // The element's eighth of each node: kinetic energy and momentum split by element mass.
     for (std::size_t a = 0; a < 8; ++a) {
-      const auto i = static_cast<std::size_t>(h.conn[8 * e + a]);
+      const auto v = solver_.velocity_at_step(static_cast<std::size_t>(h.conn[8 * e + a]));
       const double dm = h.mass[e] / 8;
-      ke[p] += 0.5 * dm * (nd.vx[i] * nd.vx[i] + nd.vy[i] * nd.vy[i] + nd.vz[i] * nd.vz[i]);
-      mom[3 * p] += dm * nd.vx[i];
-      mom[3 * p + 1] += dm * nd.vy[i];
-      mom[3 * p + 2] += dm * nd.vz[i];
+      ke[p] += 0.5 * dm * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      mom[3 * p] += dm * v[0];
+      mom[3 * p + 1] += dm * v[1];
+      mom[3 * p + 2] += dm * v[2];
     }
   }
   // A particle is its node: the node's mass, momentum and kinetic energy are the particle's
-  // (its velocity the same half-step one as the hexahedra's nodes above).
+  // (at t(n), as glstat takes them, like the hexahedra's nodes above).
   const auto& sp = s.particles;
   for (std::size_t k = 0; k < sp.n; ++k) {
     const auto p = static_cast<std::size_t>(sp.part[k]);
@@ -184,13 +184,14 @@ void RunOutputs::write_matsum(const solver::State& s) {
       continue;
     }
     const auto i = static_cast<std::size_t>(sp.node[k]);
+    const auto v = solver_.velocity_at_step(i);
     const double dm = nd.mass[i];
     ie[p] += sp.internal_energy[k];
     mass[p] += dm;
-    ke[p] += 0.5 * dm * (nd.vx[i] * nd.vx[i] + nd.vy[i] * nd.vy[i] + nd.vz[i] * nd.vz[i]);
-    mom[3 * p] += dm * nd.vx[i];
-    mom[3 * p + 1] += dm * nd.vy[i];
-    mom[3 * p + 2] += dm * nd.vz[i];
+    ke[p] += 0.5 * dm * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    mom[3 * p] += dm * v[0];
+    mom[3 * p + 1] += dm * v[1];
+    mom[3 * p + 2] += dm * v[2];
   }
   for (std::size_t p = 0; p < np; ++p)
     matsum_.file->row({s.time, static_cast<double>(m_.parts[p].id), ke[p], ie[p], hg[p], mom[3 * p], mom[3 * p + 1],

@@ -46,13 +46,16 @@ struct Part {
 struct SphElements {
   std::vector<DeckId> node_id;
   std::vector<DeckId> part_id;
-  std::vector<double> mass;            // as written: a mass, or a volume where is_volume
+  std::vector<double> mass;            // as written, made positive: a mass, or a volume where is_volume
   std::vector<std::uint8_t> is_volume; // 1: `mass` holds |volume|
   std::vector<SourceLoc> loc;
   // resolved
   std::vector<Index> node;
   std::vector<Index> part;
   std::size_t size() const { return node_id.size(); }
+  // Particle i's mass: MASS, or its volume times the density of its material.
+  double mass_of(std::size_t i, double density) const { return is_volume[i] ? mass[i] * density : mass[i]; }
+  double volume_of(std::size_t i, double density) const { return is_volume[i] ? mass[i] : mass[i] / density; }
 };
 
 struct SectionSph {  // *SECTION_SPH

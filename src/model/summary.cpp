@@ -49,11 +49,11 @@ ModelSummary summarize(const Model& m) {
   for (std::size_t i = 0; i < sph.size(); ++i) {
     const auto p = static_cast<std::size_t>(sph.part[i]);
     const double rho = m.materials[static_cast<std::size_t>(m.parts[p].material)].density();
-    const double mass = sph.is_volume[i] ? sph.mass[i] * rho : sph.mass[i];
+    const double mass = sph.mass_of(i, rho);
     const auto n = static_cast<std::size_t>(sph.node[i]);
     auto& ps = s.parts[p];
     ++ps.particles;
-    ps.volume += sph.is_volume[i] ? sph.mass[i] : sph.mass[i] / rho;
+    ps.volume += sph.volume_of(i, rho);
     ps.mass += mass;
     ps.centre[0] += mass * m.nodes.x[n];
     ps.centre[1] += mass * m.nodes.y[n];

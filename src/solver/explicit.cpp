@@ -65,6 +65,13 @@ std::string ExplicitSolver::element_where(std::size_t e) const {
   return buf;
 }
 
+std::array<double, 3> ExplicitSolver::velocity_at_step(std::size_t i) const {
+  const auto& nd = s_.nodes;
+  if (vold_.size() < 3 * nd.n) return {nd.vx[i], nd.vy[i], nd.vz[i]};
+  if (s_.cycle == 0) return {vold_[3 * i], vold_[3 * i + 1], vold_[3 * i + 2]};
+  return {0.5 * (nd.vx[i] + vold_[3 * i]), 0.5 * (nd.vy[i] + vold_[3 * i + 1]), 0.5 * (nd.vz[i] + vold_[3 * i + 2])};
+}
+
 std::string ExplicitSolver::particle_where(std::size_t k) const {
   const auto i = static_cast<std::size_t>(s_.particles.node[k]);
   const auto mp = static_cast<std::size_t>(setup_.order.model_of_particle[k]);

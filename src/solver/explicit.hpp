@@ -2,6 +2,7 @@
 // The explicit time loop: central differences on lumped masses, in LS-DYNA's order —
 // internal forces, a = f/m, boundary conditions, v(n+1/2), x(n+1), new time step — with the
 // energy books and the run-health checks every step.
+#include <array>
 #include <functional>
 #include <map>
 #include <string>
@@ -41,6 +42,9 @@ class ExplicitSolver {
   const PhaseTimes& times() const { return times_; }
   // Reaction forces of constrained and prescribed nodes at the last step.
   const std::vector<double>& reactions() const { return reaction_; }
+  // A node's velocity at t(n), as the energies take it: the half-step velocities either side
+  // averaged (at t = 0, the initial velocity). Valid in StepObserver::on_step.
+  std::array<double, 3> velocity_at_step(std::size_t node) const;
   std::function<bool()> stop_requested = [] { return false; };
   // What the solver itself carries across a restart (the last reactions, for the work).
   std::vector<double>& restart_vectors() { return reaction_; }

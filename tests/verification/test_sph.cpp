@@ -403,6 +403,23 @@ TEST(SphRestartAndThreads, StrikeDeckIsBitIdenticalAcrossThreadsAndARestart) {
   run("--restart '" + (part / "restart.h5").string() + "' --threads 1");
   const auto glstat = verif::read_csv(one / "glstat.csv");
   ASSERT_GT(glstat.rows.size(), 100u);  // the whole run, not a few rows
+  // matsum's parts add up to glstat's kinetic and internal energy at the same times (both at
+  // t(n), from the averaged half-step velocities), to round-off.
+  const auto matsum = verif::read_csv(one / "matsum.csv");
+  std::map<double, std::array<double, 2>> by_time;
+  for (const auto& row : matsum.rows) {
+    by_time[row[matsum.col("time")]][0] += row[matsum.col("kinetic")];
+    by_time[row[matsum.col("time")]][1] += row[matsum.col("internal")];
+  }
+  int compared = 0;
+  for (const auto& row : glstat.rows) {
+    auto it = by_time.find(row[glstat.col("time")]);
+    if (it == by_time.end()) continue;
+    ++compared;
+    EXPECT_NEAR(it->second[0], row[glstat.col("kinetic")], 1e-8 * row[glstat.col("kinetic")]) << row[0];
+    EXPECT_NEAR(it->second[1], row[glstat.col("internal")], 1e-8 * (1 + row[glstat.col("internal")])) << row[0];
+  }
+  EXPECT_GT(compared, 40);
   for (const char* f : files) {
     const auto a = verif::slurp(one / f);
     EXPECT_FALSE(a.empty()) << f;
