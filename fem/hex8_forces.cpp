@@ -62,23 +62,7 @@ HexPassReport hex_element_pass(const std::vector<solver::PartSetup>& parts, solv
         l[i][j] = acc;
       }
     materials::PointInput in;
-    in.d[0] = l[0][0];
-    in.d[1] = l[1][1];
-    in.d[2] = l[2][2];
-    in.d[3] = 0.5 * (l[0][1] + l[1][0]);
-    in.d[4] = 0.5 * (l[1][2] + l[2][1]);
-    in.d[5] = 0.5 * (l[2][0] + l[0][2]);
-    in.w[0] = 0.5 * (l[0][1] - l[1][0]);
-    in.w[1] = 0.5 * (l[1][2] - l[2][1]);
-    in.w[2] = 0.5 * (l[2][0] - l[0][2]);
-    const double trd = in.d[0] + in.d[1] + in.d[2];
-    in.effective_rate = 0;
-    if (part.uses_rate) {
-      const double m = trd / 3;
-      const double dd = (in.d[0] - m) * (in.d[0] - m) + (in.d[1] - m) * (in.d[1] - m) + (in.d[2] - m) * (in.d[2] - m) +
-                        2 * (in.d[3] * in.d[3] + in.d[4] * in.d[4] + in.d[5] * in.d[5]);
-      in.effective_rate = std::sqrt(2.0 / 3.0 * dd);
-    }
+    const double trd = materials::fill_rates(l, part.uses_rate, in);
     in.dt = dt;
     in.density = h.mass[ue] / k.volume;
     const double length = one_point_length(k);
@@ -116,12 +100,7 @@ HexPassReport hex_element_pass(const std::vector<solver::PartSetup>& parts, solv
       f[3 * a + 1] = -k.volume * (t[3] * bx + t[1] * by + t[4] * bz);
       f[3 * a + 2] = -k.volume * (t[5] * bx + t[4] * by + t[2] * bz);
     }
-    {
-      double work = 0;
-      for (int q = 0; q < 3; ++q) work += (0.5 * (old[q] + sig[q]) - qv) * in.d[q];
-      for (int q = 3; q < 6; ++q) work += 2 * 0.5 * (old[q] + sig[q]) * in.d[q];
-      h.de_internal[ue] = work * k.volume * dt;
-    }
+    h.de_internal[ue] = materials::midpoint_stress_power(old, sig, in.d, qv) * k.volume * dt;
     // Hourglass control.
     // The shape vectors the form projects on, chosen once (not inside the loops, which then vectorise).
     const double(*shape)[8] = projected ? k.gamma : kHourglassBase;

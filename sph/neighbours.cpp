@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <omp.h>
+
 #include "sph/kernel.hpp"
 
 namespace crater::sph {
@@ -80,14 +82,22 @@ constexpr double kEdgeMargin = 1e-6;
 // Points binned in a box of cubic cells by a counting sort: the points of cell c are slots
 // start[c] .. start[c+1] in ascending index order, their coordinates copied contiguously so
 // that a query sweeps memory linearly. Cells are numbered x fastest, so the three cells
-// (cx-1 .. cx+1, cy, cz) are one contiguous run of slots.
+// (cx-1 .. cx+1, cy, cz) are one contiguous run of slots. build() reuses the storage of the
+// last build: the neighbour search keeps one grid from call to call.
 class CellGrid {
  public:
-  // `members` ascending; `h` may be null (nearest_distances needs none). The edge is at least
-  // min_edge and is enlarged until the grid has at most max_cells cells, which bounds the
-  // memory of sparse clouds in huge boxes.
+  CellGrid() = default;
   CellGrid(const double* x, const double* y, const double* z, const double* h, const std::vector<Index>& members,
            double min_edge, double max_cells) {
+    build(x, y, z, h, members, min_edge, max_cells, 0);
+  }
+
+  // `members` ascending, all below n_points; `h` may be null (nearest_distances needs none).
+  // The edge is at least min_edge and is enlarged until the grid has at most max_cells
+  // cells, which bounds the memory of sparse clouds in huge boxes. n_points > 0 also maps
+  // each member to its slot (slot_of), for searches that go through the points by index.
+  void build(const double* x, const double* y, const double* z, const double* h, const std::vector<Index>& members,
+             double min_edge, double max_cells, std::size_t n_points) {
     const std::array<const double*, 3> coord{x, y, z};
     for (int d = 0; d < 3; ++d) {
       lo_[d] = std::numeric_limits<double>::infinity();
@@ -113,28 +123,33 @@ class CellGrid {
     for (int d = 0; d < 3; ++d) n_[d] = static_cast<Cell>(std::floor(extent_[d] * inv_edge_)) + 1;
 
     const std::size_t m = members.size();
-    std::vector<Cell> cell_of(m);
+    cell_.resize(m);
     start_.assign(static_cast<std::size_t>(n_[0] * n_[1] * n_[2]) + 1, 0);
     for (std::size_t k = 0; k < m; ++k) {
       const Index i = members[k];
-      cell_of[k] = linear(cell_coords(x[i], y[i], z[i]));
-      ++start_[static_cast<std::size_t>(cell_of[k]) + 1];
+      cell_[k] = linear(cell_coords(x[i], y[i], z[i]));
+      ++start_[static_cast<std::size_t>(cell_[k]) + 1];
     }
     std::partial_sum(start_.begin(), start_.end(), start_.begin());
-    std::vector<std::int64_t> fill(start_.begin(), start_.end() - 1);
+    fill_.assign(start_.begin(), start_.end() - 1);
     px_.resize(m);
     py_.resize(m);
     pz_.resize(m);
     id_.resize(m);
-    if (h) ph_.resize(m);
+    ph_.resize(h ? m : 0);
+    slot_of_.resize(n_points);
+    slot_cell_.resize(m);
     for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t s = static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of[k])]++);
+      const auto c = static_cast<std::size_t>(cell_[k]);
+      const std::size_t s = static_cast<std::size_t>(fill_[c]++);
       const Index i = members[k];
       px_[s] = x[i];
       py_[s] = y[i];
       pz_[s] = z[i];
       id_[s] = i;
+      slot_cell_[s] = cell_[k];
       if (h) ph_[s] = h[i];
+      if (n_points) slot_of_[static_cast<std::size_t>(i)] = static_cast<Index>(s);
     }
   }
 
@@ -143,10 +158,9 @@ class CellGrid {
   Cell n(int d) const { return n_[d]; }
   Cell cells() const { return n_[0] * n_[1] * n_[2]; }
   std::array<Cell, 3> coords_of(Cell c) const { return {c % n_[0], (c / n_[0]) % n_[1], c / (n_[0] * n_[1])}; }
-  std::pair<std::size_t, std::size_t> slots(Cell c) const {
-    return {static_cast<std::size_t>(start_[static_cast<std::size_t>(c)]),
-            static_cast<std::size_t>(start_[static_cast<std::size_t>(c) + 1])};
-  }
+  Cell cell_of_slot(std::size_t s) const { return slot_cell_[s]; }
+  Index slot_of(std::size_t i) const { return slot_of_[i]; }
+  std::size_t cell_end(Cell c) const { return static_cast<std::size_t>(start_[static_cast<std::size_t>(c) + 1]); }
 
   // Clamped, so that a point on the far face, or one rounded past it, lands in the last cell.
   std::array<Cell, 3> cell_coords(double x, double y, double z) const {
@@ -178,133 +192,135 @@ class CellGrid {
   double edge_ = 1.0;
   double inv_edge_ = 1.0;
   Cell n_[3] = {1, 1, 1};
-  std::vector<std::int64_t> start_;
+  std::vector<std::int64_t> start_, fill_;
+  std::vector<Cell> cell_, slot_cell_;
   std::vector<double> px_, py_, pz_, ph_;
-  std::vector<Index> id_;
+  std::vector<Index> id_, slot_of_;
 };
 
 // A few cells per point: enough that a dense cloud is never coarsened, few enough that a
 // sparse one in a huge box costs memory in proportion to its points.
 double cell_cap(std::size_t points) { return 4.0 * static_cast<double>(points) + 64.0; }
 
-// A query point, read from the grid's copy, which lies in cell order: reading the cloud's own
-// arrays at the point's index would miss the cache when indices are not in space order.
-struct Query {
-  double x, y, z, h;
-  Index i;
+// Queries are taken in groups of at most this many consecutive slots of one cell, which share
+// one gathered, sorted set of candidates. Within a cell, slots are in index order, which for a
+// cloud in spatial (Morton) order is also compact in space: a group's points then span far
+// less than the cell, and so do its candidates. Smaller groups cut the candidates per query
+// but gather and sort more often.
+constexpr std::size_t kGroup = 16;
+
+// What one thread needs to search a chunk of queries, kept from build to build (thread_local:
+// OpenMP keeps its threads) so that a rebuild every cycle allocates and faults in nothing new.
+struct Scratch {
+  std::vector<Index> queries;       // the chunk's query slots, ascending (so by cell)
+  std::vector<std::uint64_t> key;   // candidates: index << 32 | slot, sorted by index
+  std::vector<double> x, y, z, h;   // candidates, copied in index order
+  std::vector<Index> id;
+  std::vector<double> hit;          // the pair test's outcome, per candidate: 1 or 0
+  std::vector<std::size_t> self;    // where each query of the group is among the candidates
+  std::vector<Index> rows;          // the chunk's rows, in the order they were found
+  std::vector<std::size_t> row_at;  // by query (i - first of chunk): where its row starts
+  std::vector<std::size_t> row_len;
 };
 
-// The candidates of one cell's queries: the points of the (up to) 27 cells around it, copied
-// into one contiguous buffer that the cell's queries sweep. Sorted by index when the rows are
-// filled, so that a query's hits, taken in this order, come out ascending: one sort a cell
-// replaces a sort a row. Counting does not care about the order and skips the sort.
-class Candidates {
- public:
-  // Points farther than an edge from the cell's box (widened by the margin, for queries that
-  // rounding put in it from just outside) cannot be any query's neighbours: dropping them
-  // leaves the box's neighbourhood, about 20.6 cells' worth of the 27 cells' points.
-  void gather(const CellGrid& g, Cell cell, bool by_index) {
-    const auto c = g.coords_of(cell);
-    const double e = g.edge(), widen = kEdgeMargin * e;
-    double box_lo[3], box_hi[3];
-    for (int d = 0; d < 3; ++d) {
-      box_lo[d] = g.lo(d) + static_cast<double>(c[d]) * e - widen;
-      box_hi[d] = box_lo[d] + e + 2.0 * widen;
+// The rows of the queries in slots g0 .. g1 (one cell's) appended to s.rows at `used`.
+// Candidates are the points within reach of the group's bounding box, R = the largest cutoff
+// a query of the group can have; the per-axis gaps to the box round no larger than the
+// query's own |dx| (subtraction rounds monotonically) and the cutoffs no larger than R, so no
+// pair within_cutoff accepts is dropped; the margin covers a compiler fusing operations.
+std::size_t search_group(const CellGrid& g, std::size_t g0, std::size_t g1, double h_max, double skin,
+                         std::size_t first, Scratch& s, std::size_t used) {
+  const double *px = g.px(), *py = g.py(), *pz = g.pz(), *ph = g.ph();
+  const Index* pid = g.id();
+  double lo[3] = {px[g0], py[g0], pz[g0]}, hi[3] = {lo[0], lo[1], lo[2]}, hq = ph[g0];
+  for (std::size_t q = g0 + 1; q < g1; ++q) {
+    lo[0] = std::min(lo[0], px[q]), hi[0] = std::max(hi[0], px[q]);
+    lo[1] = std::min(lo[1], py[q]), hi[1] = std::max(hi[1], py[q]);
+    lo[2] = std::min(lo[2], pz[q]), hi[2] = std::max(hi[2], pz[q]);
+    hq = std::max(hq, ph[q]);
+  }
+  const double reach = (kSupport * 0.5 * (hq + h_max) + skin) * (1.0 + kEdgeMargin);
+  const double reach2 = reach * reach;
+
+  // The 27 cells around the group's: its points are in its cell, and the cell edge is at
+  // least the largest cutoff.
+  const auto c = g.coords_of(g.cell_of_slot(g0));
+  const Cell x0 = std::max<Cell>(c[0] - 1, 0), x1 = std::min<Cell>(c[0] + 1, g.n(0) - 1);
+  const Cell y0 = std::max<Cell>(c[1] - 1, 0), y1 = std::min<Cell>(c[1] + 1, g.n(1) - 1);
+  const Cell z0 = std::max<Cell>(c[2] - 1, 0), z1 = std::min<Cell>(c[2] + 1, g.n(2) - 1);
+  std::size_t total = 0;
+  for (Cell cz = z0; cz <= z1; ++cz)
+    for (Cell cy = y0; cy <= y1; ++cy) {
+      const auto [s0, s1] = g.run(x0, x1, cy, cz);
+      total += s1 - s0;
     }
-    const double *px = g.px(), *py = g.py(), *pz = g.pz();
-    const Cell x0 = std::max<Cell>(c[0] - 1, 0), x1 = std::min<Cell>(c[0] + 1, g.n(0) - 1);
-    key_.clear();
-    for (Cell cz = std::max<Cell>(c[2] - 1, 0); cz <= std::min<Cell>(c[2] + 1, g.n(2) - 1); ++cz)
-      for (Cell cy = std::max<Cell>(c[1] - 1, 0); cy <= std::min<Cell>(c[1] + 1, g.n(1) - 1); ++cy) {
-        const auto [s0, s1] = g.run(x0, x1, cy, cz);
-        for (std::size_t s = s0; s < s1; ++s) {
-          const double dx = std::max({box_lo[0] - px[s], 0.0, px[s] - box_hi[0]});
-          const double dy = std::max({box_lo[1] - py[s], 0.0, py[s] - box_hi[1]});
-          const double dz = std::max({box_lo[2] - pz[s], 0.0, pz[s] - box_hi[2]});
-          if (dx * dx + dy * dy + dz * dz < e * e) key_.push_back(static_cast<std::uint64_t>(g.id()[s]) << 32 | s);
-        }
+  if (s.key.size() < total) s.key.resize(total);
+  std::uint64_t* key = s.key.data();
+  std::size_t m = 0;
+  for (Cell cz = z0; cz <= z1; ++cz)
+    for (Cell cy = y0; cy <= y1; ++cy) {
+      const auto [s0, s1] = g.run(x0, x1, cy, cz);
+      // Written whether kept or not, the cursor moving on a keep: no branch to mispredict.
+      for (std::size_t t = s0; t < s1; ++t) {
+        const double dx = std::max({lo[0] - px[t], 0.0, px[t] - hi[0]});
+        const double dy = std::max({lo[1] - py[t], 0.0, py[t] - hi[1]});
+        const double dz = std::max({lo[2] - pz[t], 0.0, pz[t] - hi[2]});
+        key[m] = static_cast<std::uint64_t>(pid[t]) << 32 | t;
+        m += static_cast<std::size_t>(dx * dx + dy * dy + dz * dz < reach2);
       }
-    if (by_index) std::sort(key_.begin(), key_.end());
-    const std::size_t m = key_.size();
-    x_.resize(m);
-    y_.resize(m);
-    z_.resize(m);
-    h_.resize(m);
-    id_.resize(m);
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t s = key_[k] & 0xffffffffu;
-      x_[k] = g.px()[s];
-      y_[k] = g.py()[s];
-      z_[k] = g.pz()[s];
-      h_[k] = g.ph()[s];
-      id_[k] = g.id()[s];
     }
+  // In index order, a query's hits come out ascending: one sort a group replaces one a row.
+  std::sort(key, key + m);
+  if (s.x.size() < m) s.x.resize(m), s.y.resize(m), s.z.resize(m), s.h.resize(m), s.id.resize(m);
+  if (s.hit.size() < m + 1) s.hit.resize(m + 1);
+  const std::size_t nq = g1 - g0;
+  // A query whose reach underflows to 0 is not its own candidate: its "self" is then the
+  // spare entry past the candidates, whose clearing touches nothing.
+  s.self.assign(nq, m);
+  double *cx = s.x.data(), *cy = s.y.data(), *cz = s.z.data(), *ch = s.h.data();
+  Index* cid = s.id.data();
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t t = key[k] & 0xffffffffu;
+    cx[k] = px[t], cy[k] = py[t], cz[k] = pz[t], ch[k] = ph[t], cid[k] = pid[t];
+    if (t - g0 < nq) s.self[t - g0] = k;  // a query is its own candidate: its gap is 0
   }
 
-  std::size_t size() const { return id_.size(); }
-
-  // The number of neighbours of point i. Point i is one of its own cell's candidates and
-  // passes the test against itself unless its cutoff is 0, so it is taken off at the end
-  // rather than tested for in the loop, which then vectorises.
-  std::size_t count(const Query& q, double skin) const {
-    const double xi = q.x, yi = q.y, zi = q.z, hi = q.h;
-    const double *x = x_.data(), *y = y_.data(), *z = z_.data(), *h = h_.data();
-    const std::size_t m = id_.size();
-    std::size_t n = 0;
-    // An integer sum is exact in any order, so letting it vectorise changes nothing.
-#pragma omp simd reduction(+ : n)
+  if (s.rows.size() < used + nq * m) s.rows.resize(std::max(used + nq * m, 2 * s.rows.size()));
+  double* hit = s.hit.data();
+  for (std::size_t q = g0; q < g1; ++q) {
+    const double xi = px[q], yi = py[q], zi = pz[q], hi_ = ph[q];
+    // The one pair test, over contiguous arrays with no branch: it vectorises. The outcome is
+    // a double since SSE2 (the baseline x86-64 target) has no vectorised double-to-integer
+    // mask conversion, which leaves an integer outcome scalar.
+#pragma omp simd
     for (std::size_t k = 0; k < m; ++k)
-      n += static_cast<std::size_t>(within_cutoff(xi - x[k], yi - y[k], zi - z[k], hi, h[k], skin));
-    return n - static_cast<std::size_t>(within_cutoff(0.0, 0.0, 0.0, hi, hi, skin));
-  }
-
-  // The neighbours of point i, ascending, into row[0 .. room); returns their number, which
-  // is room unless the counting sweep decided some pair differently. Compacted branch-free
-  // into a scratch row first (every candidate is written, the cursor moves on a hit): about
-  // one candidate in six is a neighbour, too unpredictable a branch, and writing so into the
-  // list itself would spill one past the row, into another thread's.
-  std::size_t fill(const Query& q, double skin, Index* row, std::size_t room) {
-    const double xi = q.x, yi = q.y, zi = q.z, hi = q.h;
-    const Index i = q.i;
-    const double *x = x_.data(), *y = y_.data(), *z = z_.data(), *h = h_.data();
-    const Index* id = id_.data();
-    const std::size_t m = id_.size();
-    scratch_.resize(m);
-    Index* out = scratch_.data();
+      hit[k] = within_cutoff(xi - cx[k], yi - cy[k], zi - cz[k], hi_, ch[k], skin) ? 1.0 : 0.0;
+    hit[s.self[q - g0]] = 0;
+    // Compacted branch-free: every candidate is written, the cursor moves on a hit (about one
+    // candidate in two or three is one, too unpredictable a branch).
+    Index* out = s.rows.data() + used;
     std::size_t n = 0;
     for (std::size_t k = 0; k < m; ++k) {
-      out[n] = id[k];
-      n += static_cast<std::size_t>(within_cutoff(xi - x[k], yi - y[k], zi - z[k], hi, h[k], skin) & (id[k] != i));
+      out[n] = cid[k];
+      n += static_cast<std::size_t>(hit[k]);
     }
-    std::copy_n(out, std::min(n, room), row);
-    return n;
+    const auto r = static_cast<std::size_t>(pid[q]) - first;
+    s.row_at[r] = used;
+    s.row_len[r] = n;
+    used += n;
   }
+  return used;
+}
 
- private:
-  std::vector<std::uint64_t> key_;  // index << 32 | slot: sorting it sorts by index
-  std::vector<double> x_, y_, z_, h_;
-  std::vector<Index> id_;
-  std::vector<Index> scratch_;
-};
+Scratch& thread_scratch() {
+  thread_local Scratch s;
+  return s;
+}
 
-// Calls visit(candidates, query) once for every query i (active, i < n_query), with the
-// candidates of i's cell (by index if asked), from the threads of one parallel sweep over
-// the cells; which thread handles a row never changes its content.
-template <typename Visit>
-void sweep_queries(const CellGrid& g, std::size_t n_query, bool by_index, Visit&& visit) {
-  const auto nq = static_cast<Index>(n_query);
-#pragma omp parallel
-  {
-    Candidates cand;
-#pragma omp for schedule(dynamic, 16)
-    for (Cell cell = 0; cell < g.cells(); ++cell) {
-      const auto [s0, s1] = g.slots(cell);
-      if (s0 == s1 || g.id()[s0] >= nq) continue;  // ascending: the first is the smallest
-      cand.gather(g, cell, by_index);
-      for (std::size_t s = s0; s < s1 && g.id()[s] < nq; ++s)
-        visit(cand, Query{g.px()[s], g.py()[s], g.pz()[s], g.ph()[s], g.id()[s]});
-    }
-  }
+// The grid is kept too, from the calling thread's last build.
+CellGrid& thread_grid() {
+  thread_local CellGrid g;
+  return g;
 }
 
 bool is_query(const PointCloud& c, std::size_t i) { return !c.active || c.active[i]; }
@@ -329,31 +345,59 @@ void build_neighbours(const PointCloud& cloud, double skin, NeighbourList& out) 
     empty_list(nq, out);
     return;
   }
-  // The index array is not cleared: every entry is overwritten, and a list rebuilt at about
-  // its old size then costs no fill of zeros (the caller keeps one list from step to step).
-  out.offset.assign(nq + 1, 0);
-  const CellGrid grid(cloud.x, cloud.y, cloud.z, cloud.h, active, support, cell_cap(active.size()));
+  CellGrid& grid = thread_grid();
+  grid.build(cloud.x, cloud.y, cloud.z, cloud.h, active, support, cell_cap(active.size()), cloud.n_points);
 
-  // Counting in a first sweep and filling in place in a second evaluates every pair twice,
-  // but needs no buffer beyond the list itself, which the caller keeps from one build to the
-  // next: per-thread buffers of the rows, freed and faulted in again at every build, cost more.
-  sweep_queries(grid, nq, false, [&](const Candidates& cand, const Query& q) {
-    out.offset[static_cast<std::size_t>(q.i) + 1] = static_cast<std::int64_t>(cand.count(q, skin));
-  });
-  std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());  // counts to offsets
-  out.index.resize(static_cast<std::size_t>(out.offset[nq]));
-  // The two sweeps run the same predicate on the same values, so they agree; a compiler that
-  // fused the multiply-adds differently in the vectorised count (-march=native) could break
-  // that, and a row that does not match its count is caught rather than overrun.
-  bool agree = true;
-  sweep_queries(grid, nq, true, [&](Candidates& cand, const Query& q) {
-    const auto i = static_cast<std::size_t>(q.i);
-    if (cand.fill(q, skin, out.index.data() + out.offset[i], out.count(i)) != out.count(i)) {
-#pragma omp atomic write
-      agree = false;
+  // One sweep over chunks of consecutive queries, each thread finding a chunk's rows into its
+  // own buffer (grouped by cell inside the chunk), then appending them to the list in chunk
+  // order: the list comes out the same for any thread count, each pair is tested once, and
+  // no buffer holds more than a chunk. The index array is grown, never cleared: a list
+  // rebuilt at about its old size costs no fill of zeros (the caller keeps one list from step
+  // to step). Chunks are large, since a cell cut by a chunk boundary is gathered twice, yet
+  // several a thread, for the balance of a dynamic schedule.
+  out.offset.resize(nq + 1);
+  out.offset[0] = 0;
+  const int threads = omp_get_max_threads();
+  const std::size_t chunk =
+      std::clamp<std::size_t>((nq + 4 * static_cast<std::size_t>(threads) - 1) / (4 * static_cast<std::size_t>(threads)),
+                              std::size_t{1024}, std::size_t{16384});
+  const auto n_chunks = static_cast<std::int64_t>((nq + chunk - 1) / chunk);
+  std::size_t filled = 0;
+#pragma omp parallel
+  {
+    Scratch& s = thread_scratch();
+#pragma omp for ordered schedule(dynamic, 1)
+    for (std::int64_t b = 0; b < n_chunks; ++b) {
+      const std::size_t first = static_cast<std::size_t>(b) * chunk, last = std::min(first + chunk, nq);
+      s.queries.clear();
+      for (std::size_t i = first; i < last; ++i)
+        if (is_query(cloud, i)) s.queries.push_back(grid.slot_of(i));
+      std::sort(s.queries.begin(), s.queries.end());
+      s.row_at.assign(last - first, 0);
+      s.row_len.assign(last - first, 0);
+      std::size_t used = 0;
+      // The chunk's queries of one cell are consecutive slots (in index order within a cell).
+      for (std::size_t k = 0; k < s.queries.size();) {
+        const auto g0 = static_cast<std::size_t>(s.queries[k]);
+        const std::size_t cell_end = grid.cell_end(grid.cell_of_slot(g0));
+        std::size_t e = k + 1;
+        while (e < s.queries.size() && e - k < kGroup && static_cast<std::size_t>(s.queries[e]) < cell_end) ++e;
+        used = search_group(grid, g0, g0 + (e - k), h_max, skin, first, s, used);
+        k = e;
+      }
+#pragma omp ordered
+      {
+        if (out.index.size() < filled + used) out.index.resize(std::max(filled + used, out.index.size() / 4 * 5));
+        for (std::size_t i = first; i < last; ++i) {
+          const std::size_t r = i - first, n = s.row_len[r];
+          std::copy_n(s.rows.data() + s.row_at[r], n, out.index.data() + filled);
+          filled += n;
+          out.offset[i + 1] = static_cast<std::int64_t>(filled);
+        }
+      }
     }
-  });
-  if (!agree) throw std::logic_error("SPH neighbour search: the counting and filling sweeps disagree");
+  }
+  out.index.resize(filled);
 }
 
 void brute_force_neighbours(const PointCloud& cloud, double skin, NeighbourList& out) {

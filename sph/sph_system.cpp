@@ -349,18 +349,9 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) l[a][b] = lc[a][b];
     }
-    materials::PointInput in;
-    in.d[0] = l[0][0];
-    in.d[1] = l[1][1];
-    in.d[2] = l[2][2];
-    in.d[3] = 0.5 * (l[0][1] + l[1][0]);
-    in.d[4] = 0.5 * (l[1][2] + l[2][1]);
-    in.d[5] = 0.5 * (l[2][0] + l[0][2]);
-    in.w[0] = 0.5 * (l[0][1] - l[1][0]);
-    in.w[1] = 0.5 * (l[1][2] - l[2][1]);
-    in.w[2] = 0.5 * (l[2][0] - l[0][2]);
-    const double trd = in.d[0] + in.d[1] + in.d[2];
     const auto& part = parts[static_cast<std::size_t>(p.part[i])];
+    materials::PointInput in;
+    const double trd = materials::fill_rates(l, part.uses_rate, in);
     const auto& sp = part_[static_cast<std::size_t>(p.part[i])];
     double* sig = &p.stress[6 * i];
     double c;
@@ -374,13 +365,6 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
       double h = hi + dt * hi * rate / 3;
       h = std::clamp(h, sp.hmin * p.h0[i], sp.hmax * p.h0[i]);
       p.h[i] = h;
-      in.effective_rate = 0;
-      if (part.uses_rate) {
-        const double mdev = trd / 3;
-        const double dd = (in.d[0] - mdev) * (in.d[0] - mdev) + (in.d[1] - mdev) * (in.d[1] - mdev) +
-                          (in.d[2] - mdev) * (in.d[2] - mdev) + 2 * (in.d[3] * in.d[3] + in.d[4] * in.d[4] + in.d[5] * in.d[5]);
-        in.effective_rate = std::sqrt(2.0 / 3.0 * dd);
-      }
       in.dt = dt;
       in.density = rho_new;
       in.length = std::cbrt(MS[i] / rho_new);
@@ -395,9 +379,7 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
       p.plastic_strain[i] = ps.plastic_strain;
       p.failed[i] = res.failed ? 1 : 0;
       c = res.sound_speed;
-      double work = 0;
-      for (int q = 0; q < 3; ++q) work += 0.5 * (old[q] + sig[q]) * in.d[q];
-      for (int q = 3; q < 6; ++q) work += (old[q] + sig[q]) * in.d[q];
+      const double work = materials::midpoint_stress_power(old, sig, in.d);
       p.de_internal[i] = work * MS[i] / (0.5 * (rho_old + rho_new)) * dt;
     } else {
       c = std::sqrt(part.material->plane_wave_modulus() / p.rho[i]);

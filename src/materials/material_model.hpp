@@ -2,6 +2,7 @@
 // The one material-point interface, shared by hexahedra and (later) SPH particles. A model
 // sees a point's rate of deformation, never its element or particle: Jaumann rotation of the
 // stress is done once, by the caller, before update() (DESIGN.md).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,39 @@ struct PointResult {
   double sound_speed = 0;  // for the time step
   bool failed = false;     // the point has reached its failure criterion: erode it
 };
+
+// Rate of deformation and spin from a velocity gradient l[i][j] = dv_i/dx_j, and the
+// effective strain rate sqrt(2/3 d':d') when `with_rate` (models whose uses_rate() is true).
+// Returns tr(D). Hexahedra and particles fill their material points through this one place.
+inline double fill_rates(const double l[3][3], bool with_rate, PointInput& in) {
+  in.d[0] = l[0][0];
+  in.d[1] = l[1][1];
+  in.d[2] = l[2][2];
+  in.d[3] = 0.5 * (l[0][1] + l[1][0]);
+  in.d[4] = 0.5 * (l[1][2] + l[2][1]);
+  in.d[5] = 0.5 * (l[2][0] + l[0][2]);
+  in.w[0] = 0.5 * (l[0][1] - l[1][0]);
+  in.w[1] = 0.5 * (l[1][2] - l[2][1]);
+  in.w[2] = 0.5 * (l[2][0] - l[0][2]);
+  const double trd = in.d[0] + in.d[1] + in.d[2];
+  in.effective_rate = 0;
+  if (with_rate) {
+    const double m = trd / 3;
+    const double dd = (in.d[0] - m) * (in.d[0] - m) + (in.d[1] - m) * (in.d[1] - m) + (in.d[2] - m) * (in.d[2] - m) +
+                      2 * (in.d[3] * in.d[3] + in.d[4] * in.d[4] + in.d[5] * in.d[5]);
+    in.effective_rate = std::sqrt(2.0 / 3.0 * dd);
+  }
+  return trd;
+}
+
+// Stress power per unit volume at the midpoint stress, (old + new)/2 : D, minus the pressure
+// q of a bulk viscosity (0 for none): the work a point books over a step is this x V x dt.
+inline double midpoint_stress_power(const double old[6], const double now[6], const double d[6], double q = 0) {
+  double w = 0;
+  for (int k = 0; k < 3; ++k) w += (0.5 * (old[k] + now[k]) - q) * d[k];
+  for (int k = 3; k < 6; ++k) w += (old[k] + now[k]) * d[k];
+  return w;
+}
 
 // Jaumann rotation of a symmetric tensor over dt: s += dt (W s - s W), W the spin
 // (W_xy = w[0], W_yz = w[1], W_zx = w[2], antisymmetric).

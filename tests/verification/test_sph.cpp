@@ -22,22 +22,13 @@ using verif::num;
 // sqrt((lambda + 2 mu) / rho): the ghosts make the bar a slice of an infinite medium in
 // uniaxial strain. Tolerances (the issue's): 1.5 % for the renormalised form, whose gradient
 // is exact for the linear part of the field; 3 % for the standard form, whose lattice moment
-// at h = 1.2 spacings is about 0.98 (a 2 % softer gradient in each of the two derivatives the
-// wave equation takes... in part cancelled by the support's reach).
+// at h = 1.2 spacings is 0.982: the strain rate and the stress divergence each come out 1.8 %
+// short, so c^2 is 0.982^2 of the exact and c 1.8 % slow before the lattice's dispersion
+// (measured: -2.3 % for FORM 0, -0.6 % for FORM 1).
 constexpr double kVel = 10.0;    // mm/ms
 constexpr double kRamp = 0.002;  // ms
 
-double arrival(const verif::Csv& c, long node) {
-  const auto t = c.col("time"), n = c.col("node"), vx = c.col("vx");
-  double tp = NAN, vp = 0;
-  for (const auto& row : c.rows) {
-    if (static_cast<long>(row[n]) != node) continue;
-    if (row[vx] >= kVel / 2 && !std::isnan(tp)) return tp + (kVel / 2 - vp) * (row[t] - tp) / (row[vx] - vp);
-    tp = row[t];
-    vp = row[vx];
-  }
-  return NAN;
-}
+double arrival(const verif::Csv& c, long node) { return verif::arrival(c, node, kVel / 2); }
 
 double sph_bar_speed(int form) {
   verif::Lattice bar;

@@ -33,18 +33,7 @@ struct Arrivals {
   double speed() const { return 100.0 / (far - near); }
 };
 
-// First time vx reaches V/2 at `node`, linear between output rows.
-double arrival(const verif::Csv& c, long node) {
-  const auto t = c.col("time"), n = c.col("node"), vx = c.col("vx");
-  double tp = NAN, vp = 0;
-  for (const auto& row : c.rows) {
-    if (static_cast<long>(row[n]) != node) continue;
-    if (row[vx] >= kVel / 2 && !std::isnan(tp)) return tp + (kVel / 2 - vp) * (row[t] - tp) / (row[vx] - vp);
-    tp = row[t];
-    vp = row[vx];
-  }
-  return NAN;
-}
+double arrival(const verif::Csv& c, long node) { return verif::arrival(c, node, kVel / 2); }
 
 Arrivals run_bar(bool lateral_constraint, double end_time) {
   verif::Block bar(200, 2, 2, 1.0, 1.0, 1.0);

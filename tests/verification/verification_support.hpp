@@ -182,6 +182,20 @@ inline Csv read_csv(const std::filesystem::path& p) {
   return c;
 }
 
+// First time the velocity column `column` of nodout rows for `node` reaches `level`, linear
+// between output rows (NaN if it never does): the arrival of a wave front's half amplitude.
+inline double arrival(const Csv& c, long node, double level, const std::string& column = "vx") {
+  const auto t = c.col("time"), n = c.col("node"), v = c.col(column);
+  double tp = NAN, vp = 0;
+  for (const auto& row : c.rows) {
+    if (static_cast<long>(row[n]) != node) continue;
+    if (row[v] >= level && !std::isnan(tp)) return tp + (level - vp) * (row[t] - tp) / (row[v] - vp);
+    tp = row[t];
+    vp = row[v];
+  }
+  return NAN;
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;
