@@ -207,7 +207,10 @@ double cell_cap(std::size_t points) { return 4.0 * static_cast<double>(points) +
 // cloud in spatial (Morton) order is also compact in space: a group's points then span far
 // less than the cell, and so do its candidates. Smaller groups cut the candidates per query
 // but gather and sort more often.
-constexpr std::size_t kGroup = 16;
+#ifndef NB_GROUP
+#define NB_GROUP 16
+#endif
+constexpr std::size_t kGroup = NB_GROUP;
 
 // What one thread needs to search a chunk of queries, kept from build to build (thread_local:
 // OpenMP keeps its threads) so that a rebuild every cycle allocates and faults in nothing new.
@@ -300,9 +303,10 @@ std::size_t search_group(const CellGrid& g, std::size_t g0, std::size_t g1, doub
     // candidate in two or three is one, too unpredictable a branch).
     Index* out = s.rows.data() + used;
     std::size_t n = 0;
+#pragma GCC unroll 4
     for (std::size_t k = 0; k < m; ++k) {
       out[n] = cid[k];
-      n += static_cast<std::size_t>(hit[k]);
+      n += static_cast<std::size_t>(static_cast<std::int64_t>(hit[k]));  // signed: one instruction
     }
     const auto r = static_cast<std::size_t>(pid[q]) - first;
     s.row_at[r] = used;

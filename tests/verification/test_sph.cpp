@@ -291,6 +291,54 @@ TEST(SphTimeStep, FirstStepIsTssfacTimesHOverSoundSpeedPlusVelocity) {
 }
 
 // ---------------------------------------------------------------------------------------
+// Smoothing length. Under a uniform expansion v = a (x - c), div(v) = 3a everywhere, and the
+// renormalised gradient gets it exactly at every particle, faces and corners included: after
+// one step h = h0 (1 + dt div(v) / 3) with DERIV 0 and h0 (1 + dt div(v)^(1/3) / 3) with DERIV 1
+// (the rock study's methods I and II).
+TEST(SphSmoothingLength, FollowsTheDivergenceAsDerivSays) {
+  verif::Lattice cube;
+  cube.nx = cube.ny = cube.nz = 4;
+  const double a = 2.0;  // 1/ms
+  std::string iv = "*INITIAL_VELOCITY_NODE\n";
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) {
+        const auto x = cube.position(i, j, k);
+        iv += std::to_string(cube.id(i, j, k)) + "," + num(a * (x[0] - 2)) + "," + num(a * (x[1] - 2)) + "," +
+              num(a * (x[2] - 2)) + "\n";
+      }
+  for (int deriv : {0, 1}) {
+    auto r = verif::read_ok("*KEYWORD\n" + cube.deck_text() + verif::sph_part(1, 1, 1, verif::elastic_steel()) +
+                            "*CONTROL_SPH\n1,0,1e20,3,150,1\n0," + std::to_string(deriv) + "\n" + iv +
+                            "*CONTROL_TERMINATION\n1e9,1\n*END\n");
+    solver::State s;
+    solver::ExplicitSolver solver(r->model, s);
+    verif::Observe obs([](const solver::State&) {});
+    ASSERT_TRUE(solver.run(obs).normal);
+    ASSERT_EQ(s.cycle, 1);
+    // The gradient is taken where the particles are, x1 = x0 (1 + a dt) about the centre, so the
+    // divergence of v = a (x0 - c) there is 3a / (1 + a dt).
+    const double div = 3 * a / (1 + a * s.dt), rate = deriv == 1 ? std::cbrt(div) : div;
+    for (std::size_t k = 0; k < s.particles.n; ++k)
+      EXPECT_NEAR(s.particles.h[k], 1.2 * (1 + s.dt * rate / 3), 1e-10) << "DERIV " << deriv << ", particle " << k;
+  }
+}
+
+// NMNEIGH: a particle with more neighbours than *CONTROL_SPH allows stops the run, naming it.
+TEST(SphNeighbourLimit, MoreNeighboursThanNmneighStopsTheRunNamingTheParticle) {
+  verif::Lattice cube;
+  cube.nx = cube.ny = cube.nz = 5;
+  test::TempDir dir;
+  const auto deck = dir.write("crowd.k", "*KEYWORD\n" + cube.deck_text() + verif::sph_part(1, 1, 1, verif::elastic_steel()) +
+                                             "*CONTROL_SPH\n1,0,1e20,3,40\n*CONTROL_TERMINATION\n0.001\n*END\n");
+  auto r = test::run_crater("run '" + deck + "' -o '" + (dir.path() / "out").string() + "' --quiet --threads 1");
+  EXPECT_NE(r.exit_code, 0);
+  // The centre particle (id 63) has 56 neighbours; the first over 40 in particle order is named.
+  EXPECT_NE(r.out.find("neighbours, more than NMNEIGH = 40 (*CONTROL_SPH) at time 0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("particle "), std::string::npos) << r.out;
+}
+
+// ---------------------------------------------------------------------------------------
 // MAXV. One particle of a cube at rest is driven by a prescribed velocity ramp that passes
 // MAXV at t = 0.5 MAXV-time: it leaves the computation in the first pass after that, and
 // its mass and momentum are in the eroded books: active + eroded = the start.
