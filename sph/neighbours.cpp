@@ -208,7 +208,7 @@ double cell_cap(std::size_t points) { return 4.0 * static_cast<double>(points) +
 // less than the cell, and so do its candidates. Smaller groups cut the candidates per query
 // but gather and sort more often.
 #ifndef NB_GROUP
-#define NB_GROUP 16
+#define NB_GROUP 32
 #endif
 constexpr std::size_t kGroup = NB_GROUP;
 

@@ -339,6 +339,43 @@ TEST(SphNeighbourLimit, MoreNeighboursThanNmneighStopsTheRunNamingTheParticle) {
 }
 
 // ---------------------------------------------------------------------------------------
+// Artificial viscosity. Two particles 1 mm apart closing at 2v, stress-free at t = 0: the only
+// force is Monaghan-Gingold's, F_1 = -m^2 Pi grad_1 W, Pi = (-alpha c mu + beta mu^2) / rho,
+// mu = h v_12 . x_12 / (r^2 + 0.01 h^2), with alpha = Q2 and beta = Q1 from the part's
+// *HOURGLASS when it has one (the thesis: 1.0 and 1.5), else *CONTROL_BULK_VISCOSITY's.
+TEST(SphViscosity, PairForceIsMonaghanGingoldWithThePartsCoefficients) {
+  const double v = 100.0, m = verif::kRho;
+  const std::string pair = "*NODE\n1,0.0,0.0,0.0\n2,1.0,0.0,0.0\n*ELEMENT_SPH\n1,1," + num(m) + "\n2,1," + num(m) +
+                           "\n*INITIAL_VELOCITY_NODE\n1," + num(v) + ",0,0\n2," + num(-v) + ",0,0\n" +
+                           "*CONTROL_TERMINATION\n1e9,1\n*CONTROL_BULK_VISCOSITY\n1.5,0.06\n";
+  for (bool own_hourglass : {true, false}) {
+    const std::string deck = "*KEYWORD\n" + pair +
+                             verif::sph_part(1, 1, 1, verif::elastic_steel(), own_hourglass ? 3 : 0) +
+                             (own_hourglass ? "*HOURGLASS\n3,0,0.0,0,1.5,1.0\n" : "") + "*END\n";
+    auto r = verif::read_ok(deck);
+    solver::State s;
+    solver::ExplicitSolver solver(r->model, s);
+    double ax = NAN;
+    const auto i1 = verif::node_index(r->model, solver, 1);
+    verif::Observe obs([&](const solver::State& st) {
+      if (st.cycle == 0) ax = st.nodes.ax[i1];
+    });
+    ASSERT_TRUE(solver.run(obs).normal);
+    const double alpha = own_hourglass ? 1.0 : 0.06, beta = 1.5;
+    const double h = 1.2, r12 = 1.0, c = std::sqrt(verif::plane_wave_modulus() / verif::kRho);
+    const double vdx = (2 * v) * (-r12);  // v_12 . x_12
+    const double mu = h * vdx / (r12 * r12 + 0.01 * h * h);
+    const double pi = (-alpha * c * mu + beta * mu * mu) / verif::kRho;
+    // grad_1 W = dW/dr (x_1 - x_2) / r, and at q = r/h = 5/6: dW/dr = (-3 q + 9/4 q^2) / (pi h^4).
+    const double q = r12 / h, dwdr = (-3 * q + 2.25 * q * q) / (M_PI * h * h * h * h);
+    const double grad_x = dwdr * (-1.0);
+    const double expected = -m * pi * grad_x;  // a_1 = F_1 / m
+    EXPECT_NEAR(ax, expected, 1e-12 * std::fabs(expected)) << (own_hourglass ? "*HOURGLASS" : "*CONTROL_BULK_VISCOSITY");
+    EXPECT_LT(ax, 0.0);  // it brakes particle 1, which moves in +x
+  }
+}
+
+// ---------------------------------------------------------------------------------------
 // MAXV. One particle of a cube at rest is driven by a prescribed velocity ramp that passes
 // MAXV at t = 0.5 MAXV-time: it leaves the computation in the first pass after that, and
 // its mass and momentum are in the eroded books: active + eroded = the start.
