@@ -203,14 +203,12 @@ class CellGrid {
 double cell_cap(std::size_t points) { return 4.0 * static_cast<double>(points) + 64.0; }
 
 // Queries are taken in groups of at most this many consecutive slots of one cell, which share
-// one gathered, sorted set of candidates. Within a cell, slots are in index order, which for a
-// cloud in spatial (Morton) order is also compact in space: a group's points then span far
-// less than the cell, and so do its candidates. Smaller groups cut the candidates per query
-// but gather and sort more often.
-#ifndef NB_GROUP
-#define NB_GROUP 32
-#endif
-constexpr std::size_t kGroup = NB_GROUP;
+// one gathered, sorted set of candidates: the points within reach of the group's bounding
+// box, which on a lattice spans less than the cell. Smaller groups would have fewer
+// candidates a query but gather and sort more often: on a lattice of 16 points a cell, whole
+// cells cost the fewest instructions (groups of 4, 8, 16: +45 %, +23 %, +8 %). The cap is for
+// cells crowded by a few large h, whose queries then need not share one huge bounding box.
+constexpr std::size_t kGroup = 64;
 
 // What one thread needs to search a chunk of queries, kept from build to build (thread_local:
 // OpenMP keeps its threads) so that a rebuild every cycle allocates and faults in nothing new.
@@ -265,9 +263,9 @@ std::size_t search_group(const CellGrid& g, std::size_t g0, std::size_t g1, doub
       const auto [s0, s1] = g.run(x0, x1, cy, cz);
       // Written whether kept or not, the cursor moving on a keep: no branch to mispredict.
       for (std::size_t t = s0; t < s1; ++t) {
-        const double dx = std::max({lo[0] - px[t], 0.0, px[t] - hi[0]});
-        const double dy = std::max({lo[1] - py[t], 0.0, py[t] - hi[1]});
-        const double dz = std::max({lo[2] - pz[t], 0.0, pz[t] - hi[2]});
+        const double dx = std::max(std::max(lo[0] - px[t], 0.0), px[t] - hi[0]);
+        const double dy = std::max(std::max(lo[1] - py[t], 0.0), py[t] - hi[1]);
+        const double dz = std::max(std::max(lo[2] - pz[t], 0.0), pz[t] - hi[2]);
         key[m] = static_cast<std::uint64_t>(pid[t]) << 32 | t;
         m += static_cast<std::size_t>(dx * dx + dy * dy + dz * dz < reach2);
       }
@@ -288,7 +286,6 @@ std::size_t search_group(const CellGrid& g, std::size_t g0, std::size_t g1, doub
     if (t - g0 < nq) s.self[t - g0] = k;  // a query is its own candidate: its gap is 0
   }
 
-  if (s.rows.size() < used + nq * m) s.rows.resize(std::max(used + nq * m, 2 * s.rows.size()));
   double* hit = s.hit.data();
   for (std::size_t q = g0; q < g1; ++q) {
     const double xi = px[q], yi = py[q], zi = pz[q], hi_ = ph[q];
@@ -299,6 +296,7 @@ std::size_t search_group(const CellGrid& g, std::size_t g0, std::size_t g1, doub
     for (std::size_t k = 0; k < m; ++k)
       hit[k] = within_cutoff(xi - cx[k], yi - cy[k], zi - cz[k], hi_, ch[k], skin) ? 1.0 : 0.0;
     hit[s.self[q - g0]] = 0;
+    if (s.rows.size() < used + m) s.rows.resize(std::max(used + m, 2 * s.rows.size()));
     // Compacted branch-free: every candidate is written, the cursor moves on a hit (about one
     // candidate in two or three is one, too unpredictable a branch).
     Index* out = s.rows.data() + used;

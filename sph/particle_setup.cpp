@@ -35,31 +35,9 @@ void build_particles(const model::Model& m, const solver::Setup& setup, solver::
     nd.mass[static_cast<std::size_t>(p.node[k])] += mass[k];
     nd.active[static_cast<std::size_t>(p.node[k])] = mass[k] > 0;
   }
-  // Initial smoothing length, per part as LS-DYNA computes it: CSLH x the largest distance
-  // from a particle to its nearest neighbour of the same part.
-  std::vector<double> x(p.n), y(p.n), z(p.n);
-  for (std::size_t k = 0; k < p.n; ++k) {
-    const auto i = static_cast<std::size_t>(p.node[k]);
-    x[k] = nd.x[i], y[k] = nd.y[i], z[k] = nd.z[i];
-  }
-  const auto nearest = nearest_distances(x.data(), y.data(), z.data(), p.part.data(), p.n);
-  std::vector<double> spacing(m.parts.size(), 0.0);
-  for (std::size_t k = 0; k < p.n; ++k)
-    if (std::isfinite(nearest[k])) {
-      auto& sp = spacing[static_cast<std::size_t>(p.part[k])];
-      sp = std::max(sp, nearest[k]);
-    }
+  const auto h0 = initial_smoothing_lengths(m);
   p.h.resize(p.n);
-  for (std::size_t k = 0; k < p.n; ++k) {
-    const auto& part = m.parts[static_cast<std::size_t>(p.part[k])];
-    const auto& sec = m.sph_sections[static_cast<std::size_t>(part.sph_section)];
-    double h = sec.sphini > 0 ? sec.sphini : sec.cslh * spacing[static_cast<std::size_t>(p.part[k])];
-    if (!(h > 0)) {
-      // A part of one particle has no spacing: its volume stands in for it.
-      h = sec.cslh * std::cbrt(mass[k] / p.rho[k]);
-    }
-    p.h[k] = h;
-  }
+  for (std::size_t k = 0; k < p.n; ++k) p.h[k] = h0[static_cast<std::size_t>(o.model_of_particle[k])];
   p.h0 = p.h;
   p.stress.assign(6 * p.n, 0.0);
   for (auto* v : {&p.plastic_strain, &p.internal_energy, &p.sound_speed, &p.dt, &p.de_internal}) v->assign(p.n, 0.0);
@@ -67,6 +45,34 @@ void build_particles(const model::Model& m, const solver::Setup& setup, solver::
   p.neighbours.assign(p.n, 0);
   p.active.assign(p.n, 1);
   p.failed.assign(p.n, 0);
+}
+
+std::vector<double> initial_smoothing_lengths(const model::Model& m) {
+  const auto& sph = m.particles;
+  const std::size_t n = sph.size();
+  std::vector<double> x(n), y(n), z(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(sph.node[k]);
+    x[k] = m.nodes.x[i], y[k] = m.nodes.y[i], z[k] = m.nodes.z[i];
+  }
+  // LS-DYNA's rule, per part: CSLH x the largest distance from a particle to its nearest
+  // neighbour of the same part.
+  const auto nearest = nearest_distances(x.data(), y.data(), z.data(), sph.part.data(), n);
+  std::vector<double> spacing(m.parts.size(), 0.0);
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::isfinite(nearest[k])) {
+      auto& sp = spacing[static_cast<std::size_t>(sph.part[k])];
+      sp = std::max(sp, nearest[k]);
+    }
+  std::vector<double> h(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& part = m.parts[static_cast<std::size_t>(sph.part[k])];
+    const auto& sec = m.sph_sections[static_cast<std::size_t>(part.sph_section)];
+    const double rho = m.materials[static_cast<std::size_t>(part.material)].density();
+    h[k] = sec.sphini > 0 ? sec.sphini : sec.cslh * spacing[static_cast<std::size_t>(sph.part[k])];
+    if (!(h[k] > 0)) h[k] = sec.cslh * std::cbrt(sph.volume_of(k, rho));
+  }
+  return h;
 }
 
 }  // namespace crater::sph

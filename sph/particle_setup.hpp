@@ -10,4 +10,9 @@ namespace crater::sph {
 
 void build_particles(const model::Model& m, const solver::Setup& setup, solver::State& s);
 
+// Each *ELEMENT_SPH particle's initial smoothing length, in model order: SPHINI where the
+// section gives it, else CSLH x the largest nearest-neighbour distance within the part (a
+// part of one particle: CSLH x the cube root of its volume).
+std::vector<double> initial_smoothing_lengths(const model::Model& m);
+
 }  // namespace crater::sph

@@ -66,6 +66,14 @@ void print_report(const deck::DeckResult& r) {
     std::printf("  at element %lld, part %lld, centre (%.6g, %.6g, %.6g)\n", static_cast<long long>(m.hexes.id[e]),
                 static_cast<long long>(m.hexes.part_id[e]), s.smallest.where[0], s.smallest.where[1], s.smallest.where[2]);
   }
+  if (s.smallest_particle.element != model::kNone) {
+    const auto k = static_cast<std::size_t>(s.smallest_particle.element);
+    const auto& sp = s.smallest_particle;
+    std::printf("\nsmallest particle time step at rest: %.6g (h %.6g / wave speed %.6g); x TSSFAC %.3g = %.6g\n", sp.dt,
+                sp.length, sp.wave_speed, m.timestep.tssfac, sp.dt * m.timestep.tssfac);
+    std::printf("  at particle %lld, part %lld, (%.6g, %.6g, %.6g)\n", static_cast<long long>(m.particles.node_id[k]),
+                static_cast<long long>(m.particles.part_id[k]), sp.where[0], sp.where[1], sp.where[2]);
+  }
 
   std::printf("\nkeywords read:\n");
   for (const auto& [name, use] : r.report.keywords)

@@ -6,6 +6,7 @@
 #include "fem/element_type.hpp"
 #include "fem/hex_geometry.hpp"
 #include "materials/material_type.hpp"
+#include "sph/particle_setup.hpp"
 
 namespace crater::model {
 
@@ -44,8 +45,9 @@ ModelSummary summarize(const Model& m) {
       s.smallest = {static_cast<Index>(e), dt, len, c, g.centroid};
   }
   // Particles: the mass as given, or the volume times the material's density (*ELEMENT_SPH's
-  // MASS < 0 or _VOLUME). The smallest time step above is the elements' alone.
+  // MASS < 0 or _VOLUME); their step at rest is h0 / c, h0 as the solver will set it.
   const auto& sph = m.particles;
+  const auto h0 = sph.size() > 0 ? sph::initial_smoothing_lengths(m) : std::vector<double>{};
   for (std::size_t i = 0; i < sph.size(); ++i) {
     const auto p = static_cast<std::size_t>(sph.part[i]);
     const double rho = m.materials[static_cast<std::size_t>(m.parts[p].material)].density();
@@ -58,6 +60,10 @@ ModelSummary summarize(const Model& m) {
     ps.centre[0] += mass * m.nodes.x[n];
     ps.centre[1] += mass * m.nodes.y[n];
     ps.centre[2] += mass * m.nodes.z[n];
+    const Material& mat = m.materials[static_cast<std::size_t>(m.parts[p].material)];
+    const double c = mat.type->wave_speed(mat);
+    if (s.smallest_particle.element == kNone || h0[i] / c < s.smallest_particle.dt)
+      s.smallest_particle = {static_cast<Index>(i), h0[i] / c, h0[i], c, {m.nodes.x[n], m.nodes.y[n], m.nodes.z[n]}};
   }
   // Distinct nodes per part (a node shared by two parts counts in each); a particle is a node.
   std::vector<std::uint64_t> pairs;

@@ -1,6 +1,6 @@
 #pragma once
 // What LS-DYNA's d3hsp tells a user first: counts, mass and centre of mass by part, and the
-// smallest element time-step estimate and where it is.
+// smallest element and particle time-step estimates and where they are.
 #include <array>
 #include <vector>
 
@@ -26,7 +26,8 @@ struct ModelSummary {
   std::vector<PartSummary> parts;  // in deck order of *PART
   double mass = 0;
   std::array<double, 3> centre{};
-  TimestepEstimate smallest;
+  TimestepEstimate smallest;           // over the hexahedra
+  TimestepEstimate smallest_particle;  // over the SPH particles at rest: h0 / c (element: the particle)
 };
 
 // Needs a resolved model without errors (every element of a built formulation, every particle

@@ -324,6 +324,17 @@ TEST(SphSmoothingLength, FollowsTheDivergenceAsDerivSays) {
   }
 }
 
+// `crater check` gives the particles' step at rest, h0 / c, beside the elements': on the strike
+// deck h0 = 1.2 mm (CSLH 1.2 x the 1 mm spacing) and c = sqrt((lambda + 2 mu) / rho).
+TEST(SphTimeStep, CheckReportsTheSmallestParticleStep) {
+  auto r = test::run_crater("check '" + test::source_path("tests/decks/good/sph_strike.k") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const double dt = 1.2 / std::sqrt(verif::plane_wave_modulus() / verif::kRho);
+  char expected[80];
+  std::snprintf(expected, sizeof expected, "smallest particle time step at rest: %.6g (h 1.2 / wave speed", dt);
+  EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
+}
+
 // NMNEIGH: a particle with more neighbours than *CONTROL_SPH allows stops the run, naming it.
 TEST(SphNeighbourLimit, MoreNeighboursThanNmneighStopsTheRunNamingTheParticle) {
   verif::Lattice cube;
