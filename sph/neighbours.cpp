@@ -263,9 +263,9 @@ std::size_t search_group(const CellGrid& g, std::size_t g0, std::size_t g1, doub
       const auto [s0, s1] = g.run(x0, x1, cy, cz);
       // Written whether kept or not, the cursor moving on a keep: no branch to mispredict.
       for (std::size_t t = s0; t < s1; ++t) {
-        const double dx = std::max(std::max(lo[0] - px[t], 0.0), px[t] - hi[0]);
-        const double dy = std::max(std::max(lo[1] - py[t], 0.0), py[t] - hi[1]);
-        const double dz = std::max(std::max(lo[2] - pz[t], 0.0), pz[t] - hi[2]);
+        const double dx = std::max({lo[0] - px[t], 0.0, px[t] - hi[0]});
+        const double dy = std::max({lo[1] - py[t], 0.0, py[t] - hi[1]});
+        const double dz = std::max({lo[2] - pz[t], 0.0, pz[t] - hi[2]});
         key[m] = static_cast<std::uint64_t>(pid[t]) << 32 | t;
         m += static_cast<std::size_t>(dx * dx + dy * dy + dz * dz < reach2);
       }

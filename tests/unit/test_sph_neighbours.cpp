@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -233,6 +236,67 @@ TEST(SphNeighbours, RebuildingIntoAUsedListGivesTheSameList) {
   build_neighbours(sparse.view(), 0.1, l);
   brute_force_neighbours(sparse.view(), 0.1, fresh);
   EXPECT_EQ(difference(l, fresh), "");
+}
+
+TEST(SphNeighbours, LatticeInSpatialOrderMatchesBruteForceForAnyThreadCount) {
+  // The case the search is tuned for: a lattice numbered along a Morton-like curve (bit
+  // interleaving), so that a cell's queries are compact; and the same lattice shuffled, so that
+  // they are not. Both span several chunks of queries, at 1, 2 and 3 threads.
+  const ThreadCount restore;
+  const int n = 18;
+  std::vector<std::array<int, 3>> points;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) points.push_back({i, j, k});
+  auto morton = [](const std::array<int, 3>& p) {
+    std::uint64_t code = 0;
+    for (int b = 0; b < 5; ++b)
+      for (int d = 0; d < 3; ++d) code |= static_cast<std::uint64_t>((p[d] >> b) & 1) << (3 * b + d);
+    return code;
+  };
+  std::sort(points.begin(), points.end(), [&](const auto& a, const auto& b) { return morton(a) < morton(b); });
+  Cloud sorted, shuffled;
+  for (const auto& p : points) sorted.add(p[0], p[1], p[2], 1.2);
+  std::shuffle(points.begin(), points.end(), std::mt19937(3));
+  for (const auto& p : points) shuffled.add(p[0], p[1], p[2], 1.2);
+  for (const Cloud* c : {&sorted, &shuffled}) {
+    NeighbourList brute;
+    brute_force_neighbours(c->view(), 0.12, brute);
+    EXPECT_NEAR(mean_count(brute), 70.0, 10.0);  // 80 in the interior
+    for (int threads : {1, 2, 3}) {
+      omp_set_num_threads(threads);
+      NeighbourList l;
+      build_neighbours(c->view(), 0.12, l);
+      EXPECT_EQ(difference(l, brute), "") << threads << " threads";
+    }
+  }
+}
+
+TEST(SphNeighbours, CrowdedCellsAreSplitIntoGroups) {
+  // One point of huge h makes the cells huge: each then holds hundreds of points, whose
+  // queries are searched in several groups of one cell, each with its own candidates.
+  Cloud c = random_cloud(4000, 10.0, 0.3, 0.6, 23);
+  c.add(5.0, 5.0, 5.0, 4.0);
+  c.active.assign(c.size(), 1);
+  for (std::size_t i = 5; i < c.size(); i += 13) c.active[i] = 0;
+  const NeighbourList l = expect_matches_brute_force(c.view(3500), 0.05);
+  EXPECT_GT(l.count(3000), 0u);
+  // And a dense clump of coincident points in one cell, among others.
+  Cloud clump = random_cloud(300, 4.0, 0.5, 1.0, 29);
+  for (int i = 0; i < 500; ++i) clump.add(2.0, 2.0, 2.0, 0.7);
+  const NeighbourList lc = expect_matches_brute_force(clump.view(), 0.0);
+  EXPECT_GE(lc.count(clump.size() - 1), 499u);
+}
+
+TEST(SphNeighbours, CutoffsThatUnderflowAdmitNoPair) {
+  // h and spacing of 1e-170: the support is positive, but every squared cutoff (and the reach
+  // of a group's candidates) underflows to 0, so the strict criterion admits no pair and a
+  // query is not even its own candidate.
+  Cloud c;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) c.add(i * 1e-170, j * 1e-170, k * 1e-170, 1e-170);
+  EXPECT_TRUE(expect_matches_brute_force(c.view(), 0.0).index.empty());
 }
 
 std::vector<double> brute_force_nearest(const Cloud& c, const std::vector<std::int32_t>& group) {
