@@ -400,6 +400,14 @@ void build_neighbours(const PointCloud& cloud, double skin, NeighbourList& out) 
     }
   }
   out.index.resize(filled);
+  // Growing the list in the ordered appends may have doubled its capacity (the vector's own
+  // policy): keep a sixteenth of slack for the next rebuilds, not a whole list.
+  if (out.index.capacity() > filled + filled / 8) {
+    std::vector<std::int32_t> kept;
+    kept.reserve(filled + filled / 16);
+    kept.assign(out.index.begin(), out.index.end());
+    out.index.swap(kept);
+  }
 }
 
 void brute_force_neighbours(const PointCloud& cloud, double skin, NeighbourList& out) {

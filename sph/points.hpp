@@ -14,15 +14,17 @@ struct Points {
   std::vector<double> x, y, z, vx, vy, vz;
   std::vector<double> h, rho, mass, c;
   std::vector<double> stress;  // 6 per point, Voigt (xx, yy, zz, xy, yz, zx)
-  std::vector<double> minv;    // 9 per point: the inverse of the renormalisation moment M
+  std::vector<double> minv;    // 9 per point: the inverse of the renormalisation moment M (renormalised forms only)
   std::vector<std::uint8_t> active;  // takes part in the sums
   std::vector<std::int32_t> part;    // for CONT = 1, which keeps parts apart
+
+  bool renormalized = false;   // whether minv is kept
 
   void resize(std::size_t count) {
     n = count;
     for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &h, &rho, &mass, &c}) v->resize(count);
     stress.resize(6 * count);
-    minv.resize(9 * count);
+    if (renormalized) minv.resize(9 * count);
     active.resize(count);
     part.resize(count);
   }

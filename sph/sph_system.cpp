@@ -183,6 +183,7 @@ SphSystem::SphSystem(const model::Model& m, const solver::Setup& setup) : n_(m.p
   start_ = c.start;
   if (c.box != model::kNone) box_ = &m.boxes[static_cast<std::size_t>(c.box)];
   gradient_sums_ = pick_gradient_sums();
+  pts_.renormalized = renormalized(form_);
   momentum_sums_ = pick_momentum_sums();
   for (std::size_t k = 0; k < m.parts.size(); ++k) {
     const auto& part = m.parts[k];
@@ -325,7 +326,8 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
     if (!pts_.active[i]) {
       p.neighbours[i] = 0;
       p.dt[i] = INFINITY;
-      for (int q = 0; q < 9; ++q) pts_.minv[9 * i + static_cast<std::size_t>(q)] = kIdentity[q];
+      if (renorm)
+        for (int q = 0; q < 9; ++q) pts_.minv[9 * i + static_cast<std::size_t>(q)] = kIdentity[q];
       continue;
     }
     const double vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i];
@@ -338,10 +340,10 @@ void SphSystem::kinematics(const std::vector<solver::PartSetup>& parts, solver::
     p.neighbours[i] = count;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) l[a][b] *= inv_rho, mm[a][b] *= inv_rho;
-    double* minv = &pts_.minv[9 * i];
-    if (!(renorm && invert(mm, minv)))
-      for (int q = 0; q < 9; ++q) minv[q] = kIdentity[q];
     if (renorm) {
+      double* minv = &pts_.minv[9 * i];
+      if (!invert(mm, minv))
+        for (int q = 0; q < 9; ++q) minv[q] = kIdentity[q];
       // L = L_raw M^-1: exact for a linear velocity field.
       double lc[3][3];
       for (int a = 0; a < 3; ++a)

@@ -66,6 +66,7 @@ void Ghosts::mirror(Points& p, std::size_t g) const {
   transform(st, so);
   double* gv = &p.stress[6 * g];
   gv[0] = so[0][0], gv[1] = so[1][1], gv[2] = so[2][2], gv[3] = so[0][1], gv[4] = so[1][2], gv[5] = so[2][0];
+  if (!p.renormalized) return;
   double mt[3][3], mo[3][3];
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) mt[a][b] = p.minv[9 * s + static_cast<std::size_t>(3 * a + b)];
