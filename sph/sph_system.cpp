@@ -87,7 +87,7 @@ void gradient_sums(const Points& pts, const NeighbourList& list, const double* I
 // The neighbour sums of the momentum equation: sum_j m_j f_i x_ij (which the particle's own
 // tensor multiplies afterwards), the neighbours' stress terms sum_j m_j f_j T_j . x_ij and the
 // viscous force, with the viscous heating; the form's choices are template arguments.
-template <bool kOwn, bool kSeparate>
+template <bool kOwn, bool kSeparate, bool kFull>
 void momentum_sums(const Points& pts, const NeighbourList& list, const double* IH, const double* T,
                    const SphPartSetup* parts, std::size_t i, MomentumSums& out) {
   const double* X = pts.x.data();
@@ -131,10 +131,17 @@ void momentum_sums(const Points& pts, const NeighbourList& list, const double* I
     own_x += wo * dx;
     own_y += wo * dy;
     own_z += wo * dz;
-    const double* tj = &T[9 * j];
-    fx += wt * (tj[0] * dx + tj[1] * dy + tj[2] * dz);
-    fy += wt * (tj[3] * dx + tj[4] * dy + tj[5] * dz);
-    fz += wt * (tj[6] * dx + tj[7] * dy + tj[8] * dz);
+    if (kFull) {
+      const double* tj = &T[9 * j];
+      fx += wt * (tj[0] * dx + tj[1] * dy + tj[2] * dz);
+      fy += wt * (tj[3] * dx + tj[4] * dy + tj[5] * dz);
+      fz += wt * (tj[6] * dx + tj[7] * dy + tj[8] * dz);
+    } else {  // symmetric, Voigt order: two thirds of the loads
+      const double* tj = &T[6 * j];
+      fx += wt * (tj[0] * dx + tj[3] * dy + tj[5] * dz);
+      fy += wt * (tj[3] * dx + tj[1] * dy + tj[4] * dz);
+      fz += wt * (tj[5] * dx + tj[4] * dy + tj[2] * dz);
+    }
     // Monaghan-Gingold viscosity on approaching pairs, with the pair's mean h, c and rho.
     const double vdx = (vxi - VX[j]) * dx + (vyi - VY[j]) * dy + (vzi - VZ[j]) * dz;
     if (vdx < 0 && r2 < kSupport * kSupport * hij * hij) {
@@ -156,9 +163,12 @@ void momentum_sums(const Points& pts, const NeighbourList& list, const double* I
 
 SphSystem::MomentumSumsFn SphSystem::pick_momentum_sums() const {
   const bool own = own_h(form_), sep = separate_parts_;
-  static constexpr MomentumSumsFn kTable[4] = {momentum_sums<false, false>, momentum_sums<false, true>,
-                                              momentum_sums<true, false>, momentum_sums<true, true>};
-  return kTable[2 * own + sep];
+  const bool full = renormalized(form_);  // S M^-T is not symmetric; S alone is
+  static constexpr MomentumSumsFn kTable[8] = {
+      momentum_sums<false, false, false>, momentum_sums<false, true, false>, momentum_sums<true, false, false>,
+      momentum_sums<true, true, false>,   momentum_sums<false, false, true>, momentum_sums<false, true, true>,
+      momentum_sums<true, false, true>,   momentum_sums<true, true, true>};
+  return kTable[4 * full + 2 * own + sep];
 }
 
 SphSystem::GradientSumsFn SphSystem::pick_gradient_sums() const {
@@ -404,25 +414,27 @@ void SphSystem::forces(solver::State& s, double dt) {
   // factor at h_i and h_j (own-h forms) or at h_ij for both (symmetric forms): the particle's
   // own tensor comes out of the sum, and each pair costs one tensor-vector product.
   std::vector<double>& tt = scaled_;
-  tt.resize(9 * pts_.n);
+  const std::size_t width = renorm ? 9 : 6;
+  tt.resize(width * pts_.n);
   const long np = static_cast<long>(pts_.n);
 #pragma omp parallel for schedule(static)
   for (long lj = 0; lj < np; ++lj) {
     const auto j = static_cast<std::size_t>(lj);
     const double inv = 1 / (pts_.rho[j] * pts_.rho[j]);
     const double* sv = &pts_.stress[6 * j];
+    if (!renorm) {
+      for (std::size_t q = 0; q < 6; ++q) tt[6 * j + q] = sv[q] * inv;
+      continue;
+    }
     const double sm[3][3] = {{sv[0] * inv, sv[3] * inv, sv[5] * inv},
                              {sv[3] * inv, sv[1] * inv, sv[4] * inv},
                              {sv[5] * inv, sv[4] * inv, sv[2] * inv}};
     double* t = &tt[9 * j];
-    if (renorm) {
+    {
       // (S M^-T)_ab = sum_c S_ac M^-1_bc
       const double* mi = &pts_.minv[9 * j];
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) t[3 * a + b] = sm[a][0] * mi[3 * b] + sm[a][1] * mi[3 * b + 1] + sm[a][2] * mi[3 * b + 2];
-    } else {
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) t[3 * a + b] = sm[a][b];
     }
   }
   const long n = static_cast<long>(n_);
@@ -444,10 +456,17 @@ void SphSystem::forces(solver::State& s, double dt) {
     const double own_x = ms.own[0], own_y = ms.own[1], own_z = ms.own[2];
     double fx = ms.f[0], fy = ms.f[1], fz = ms.f[2];
     const double heat = ms.heat;
-    const double* ti = &T[9 * i];
-    fx += ti[0] * own_x + ti[1] * own_y + ti[2] * own_z;
-    fy += ti[3] * own_x + ti[4] * own_y + ti[5] * own_z;
-    fz += ti[6] * own_x + ti[7] * own_y + ti[8] * own_z;
+    if (renorm) {
+      const double* ti = &T[9 * i];
+      fx += ti[0] * own_x + ti[1] * own_y + ti[2] * own_z;
+      fy += ti[3] * own_x + ti[4] * own_y + ti[5] * own_z;
+      fz += ti[6] * own_x + ti[7] * own_y + ti[8] * own_z;
+    } else {
+      const double* ti = &T[6 * i];
+      fx += ti[0] * own_x + ti[3] * own_y + ti[5] * own_z;
+      fy += ti[3] * own_x + ti[1] * own_y + ti[4] * own_z;
+      fz += ti[5] * own_x + ti[4] * own_y + ti[2] * own_z;
+    }
     const double mi = MS[i];
     f[0] = mi * fx;
     f[1] = mi * fy;
