@@ -257,6 +257,8 @@ bool SphSystem::skin_used(const solver::State& s) const {
   double d2 = 0, dh = 0;
   for (std::size_t k = 0; k < n_; ++k) {
     if (!pts_.active[k]) continue;
+    // A particle that starts (START) after the rebuild is in no list yet.
+    if (!built_active_[k]) return true;
     const double dx = pts_.x[k] - ref_x_[3 * k], dy = pts_.y[k] - ref_x_[3 * k + 1], dz = pts_.z[k] - ref_x_[3 * k + 2];
     d2 = std::max(d2, dx * dx + dy * dy + dz * dz);
     dh = std::max(dh, p.h[k] - ref_h_[k]);
@@ -280,6 +282,7 @@ void SphSystem::rebuild(const solver::State& s) {
   build_neighbours(cloud, skin_ + extra, list_);
   ref_x_.resize(3 * n_);
   ref_h_.resize(n_);
+  built_active_.assign(pts_.active.begin(), pts_.active.begin() + static_cast<std::ptrdiff_t>(n_));
   for (std::size_t k = 0; k < n_; ++k) {
     ref_x_[3 * k] = pts_.x[k], ref_x_[3 * k + 1] = pts_.y[k], ref_x_[3 * k + 2] = pts_.z[k];
     ref_h_[k] = p.h[k];
@@ -487,7 +490,7 @@ std::size_t SphSystem::bytes() const {
   for (const auto* v : {&pts_.x, &pts_.y, &pts_.z, &pts_.vx, &pts_.vy, &pts_.vz, &pts_.h, &pts_.rho, &pts_.mass, &pts_.c,
                         &pts_.stress, &pts_.minv, &ref_x_, &ref_h_, &scaled_, &inv_h_})
     b += v->capacity() * sizeof(double);
-  b += pts_.active.capacity();
+  b += pts_.active.capacity() + built_active_.capacity();
   b += list_.offset.capacity() * sizeof(std::int64_t) + list_.index.capacity() * sizeof(std::int32_t);
   return b;
 }

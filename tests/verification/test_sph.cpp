@@ -386,6 +386,40 @@ TEST(SphViscosity, PairForceIsMonaghanGingoldWithThePartsCoefficients) {
   }
 }
 
+// START of *SECTION_SPH: particles of a section that starts later take no part in the sums
+// before it, and all of them after it, even when nothing else asks for a new neighbour list
+// (NCBS 1000, particles at rest): the list is rebuilt when they start.
+TEST(SphStart, ParticlesJoinTheSumsWhenTheirSectionStarts) {
+  verif::Lattice lower, upper;
+  lower.nx = lower.ny = upper.nx = upper.ny = 4;
+  lower.nz = upper.nz = 2;
+  upper.oz = 2;
+  upper.first_id = 101;
+  upper.part = 2;
+  const std::string late = "*PART\nlate\n2,2,1\n*SECTION_SPH\n2,1.2,0,0,0,0,0.002\n";
+  for (double end : {0.0015, 0.004}) {
+    auto r = verif::read_ok("*KEYWORD\n" + lower.deck_text() + upper.deck_text() +
+                            verif::sph_part(1, 1, 1, verif::elastic_steel()) + late + verif::control_sph(0, 1000) +
+                            "*CONTROL_TERMINATION\n" + num(end) + "\n*END\n");
+    solver::State s;
+    solver::ExplicitSolver solver(r->model, s);
+    verif::Observe obs([](const solver::State&) {});
+    ASSERT_TRUE(solver.run(obs).normal);
+    // Particle (1, 1, 0) of the upper block, at z = 2.5: below the start it sees nothing;
+    // after it, every lattice point within 2 h = 2.4 of it (counted here by brute force).
+    const auto k = static_cast<std::size_t>(
+        solver.setup().order.particle_of_model[static_cast<std::size_t>(r->model.particle_index.at(upper.id(1, 1, 0)))]);
+    int expected = 0;
+    for (int kk = 0; kk < 4; ++kk)
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+          const double dx = i - 1, dy = j - 1, dz = kk - 2;
+          if ((dx != 0 || dy != 0 || dz != 0) && dx * dx + dy * dy + dz * dz < 2.4 * 2.4) ++expected;
+        }
+    EXPECT_EQ(s.particles.neighbours[k], end < 0.002 ? 0 : expected) << "at t = " << end;
+  }
+}
+
 // ---------------------------------------------------------------------------------------
 // MAXV. One particle of a cube at rest is driven by a prescribed velocity ramp that passes
 // MAXV at t = 0.5 MAXV-time: it leaves the computation in the first pass after that, and
