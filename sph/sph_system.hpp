@@ -65,6 +65,7 @@ class SphSystem {
   double stable_dt(const solver::State& s) const;
   std::size_t ghosts() const { return ghosts_.size(); }
   long rebuilds() const { return rebuilds_; }
+  void set_rebuilds(long n) { rebuilds_ = n; }  // restored from a restart (which adds one of its own)
   double search_seconds() const { return search_seconds_; }
   Form form() const { return form_; }
   // Bytes this system holds (gathered points, ghosts, neighbour list, rebuild reference).

@@ -188,6 +188,9 @@ int run(const std::vector<std::string>& args) {
   const io::Visit visit = [&](io::Archive& a) {
     io::visit_state(a, state);
     a.doubles("solver/reactions", solver.restart_vectors());
+    auto counters = solver.counters();
+    a.doubles("solver/counters", counters);
+    solver.set_counters(counters);
     outputs.visit(a);
   };
   const std::string restart_out = out + "/restart.h5";

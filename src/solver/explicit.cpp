@@ -65,6 +65,30 @@ std::string ExplicitSolver::element_where(std::size_t e) const {
   return buf;
 }
 
+namespace {
+// Every reason a particle is deactivated for, in the order restart files keep their counts.
+constexpr const char* kReasons[] = {"MAXV", "left the box", "death time", "failure", "time step"};
+}  // namespace
+
+std::vector<double> ExplicitSolver::counters() const {
+  std::vector<double> c;
+  for (const char* r : kReasons) {
+    auto it = deactivations_.find(r);
+    c.push_back(it == deactivations_.end() ? 0.0 : static_cast<double>(it->second));
+  }
+  c.push_back(static_cast<double>(sph_.rebuilds()));
+  return c;
+}
+
+void ExplicitSolver::set_counters(const std::vector<double>& c) {
+  const std::size_t nr = std::size(kReasons);
+  if (c.size() != nr + 1) return;  // a restart written before the counters existed
+  deactivations_.clear();
+  for (std::size_t k = 0; k < nr; ++k)
+    if (c[k] > 0) deactivations_[kReasons[k]] = static_cast<long>(c[k]);
+  sph_.set_rebuilds(static_cast<long>(c[nr]));
+}
+
 std::array<double, 3> ExplicitSolver::velocity_at_step(std::size_t i) const {
   const auto& nd = s_.nodes;
   if (vold_.size() < 3 * nd.n) return {nd.vx[i], nd.vy[i], nd.vz[i]};

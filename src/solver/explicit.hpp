@@ -48,6 +48,10 @@ class ExplicitSolver {
   std::function<bool()> stop_requested = [] { return false; };
   // What the solver itself carries across a restart (the last reactions, for the work).
   std::vector<double>& restart_vectors() { return reaction_; }
+  // Its counters, for the report after a restart: particle deactivations by reason and
+  // neighbour-list rebuilds, in a fixed order; set_counters() restores them.
+  std::vector<double> counters() const;
+  void set_counters(const std::vector<double>& c);
 
  private:
   void element_pass(double dt, Termination& t);

@@ -497,6 +497,25 @@ TEST(SphDeactivation, LeavingTheBoxAndTheDeathTimeDeactivate) {
   }
 }
 
+// The counts result.json gives survive a restart: a particle deactivated before the restart
+// (MAXV at the first pass) is still counted by reason after it.
+TEST(SphRestartAndThreads, DeactivationCountsSurviveARestart) {
+  verif::Lattice cube;
+  cube.nx = cube.ny = cube.nz = 4;
+  test::TempDir dir;
+  const auto deck = dir.write("maxv.k", "*KEYWORD\n*PARAMETER\nR ENDT,0.002\n" + cube.deck_text() +
+                                            verif::sph_part(1, 1, 1, verif::elastic_steel()) +
+                                            verif::control_sph(0, 1, 50.0) + "*CONTROL_TERMINATION\n&ENDT\n" +
+                                            "*INITIAL_VELOCITY_NODE\n1,80.0,0.0,0.0\n*END\n");
+  const auto part = dir.path() / "part";
+  auto r = test::run_crater("run '" + deck + "' -o '" + part.string() + "' --quiet --set ENDT=0.0007");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  r = test::run_crater("run '" + deck + "' --restart '" + (part / "restart.h5").string() + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto json = verif::slurp(part / "result.json");
+  EXPECT_NE(json.find("\"MAXV\": 1"), std::string::npos) << json;
+}
+
 }  // namespace
 }  // namespace crater
 
