@@ -30,4 +30,17 @@ struct Points {
   }
 };
 
+// Read-only pointers to the fields, for the pair loops to unpack in one line:
+//   const auto [X, Y, Z, VX, VY, VZ, H, MS, C, R, A, P] = view(pts);
+struct PointView {
+  const double *x, *y, *z, *vx, *vy, *vz, *h, *mass, *c, *rho;
+  const std::uint8_t* active;
+  const std::int32_t* part;
+};
+
+inline PointView view(const Points& p) {
+  return {p.x.data(),  p.y.data(), p.z.data(),   p.vx.data(),     p.vy.data(),  p.vz.data(),
+          p.h.data(),  p.mass.data(), p.c.data(), p.rho.data(), p.active.data(), p.part.data()};
+}
+
 }  // namespace crater::sph

@@ -45,16 +45,7 @@ constexpr double kIdentity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 // the form's choices as template arguments so that the pair loop carries no branch on them.
 template <bool kRenorm, bool kOwn, bool kSeparate>
 void gradient_sums(const Points& pts, const NeighbourList& list, const double* IH, std::size_t i, GradientSums& out) {
-  const double* X = pts.x.data();
-  const double* Y = pts.y.data();
-  const double* Z = pts.z.data();
-  const double* VX = pts.vx.data();
-  const double* VY = pts.vy.data();
-  const double* VZ = pts.vz.data();
-  const double* H = pts.h.data();
-  const double* MS = pts.mass.data();
-  const std::uint8_t* A = pts.active.data();
-  const std::int32_t* P = pts.part.data();
+  const auto [X, Y, Z, VX, VY, VZ, H, MS, C, R, A, P] = view(pts);
   const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
   double l00 = 0, l01 = 0, l02 = 0, l10 = 0, l11 = 0, l12 = 0, l20 = 0, l21 = 0, l22 = 0;
   double m00 = 0, m01 = 0, m02 = 0, m10 = 0, m11 = 0, m12 = 0, m20 = 0, m21 = 0, m22 = 0;
@@ -90,18 +81,7 @@ void gradient_sums(const Points& pts, const NeighbourList& list, const double* I
 template <bool kOwn, bool kSeparate, bool kFull>
 void momentum_sums(const Points& pts, const NeighbourList& list, const double* IH, const double* T,
                    const SphPartSetup* parts, std::size_t i, MomentumSums& out) {
-  const double* X = pts.x.data();
-  const double* Y = pts.y.data();
-  const double* Z = pts.z.data();
-  const double* VX = pts.vx.data();
-  const double* VY = pts.vy.data();
-  const double* VZ = pts.vz.data();
-  const double* H = pts.h.data();
-  const double* MS = pts.mass.data();
-  const double* C = pts.c.data();
-  const double* R = pts.rho.data();
-  const std::uint8_t* A = pts.active.data();
-  const std::int32_t* P = pts.part.data();
+  const auto [X, Y, Z, VX, VY, VZ, H, MS, C, R, A, P] = view(pts);
   const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
   const SphPartSetup& pi = parts[P[i]];
   double own_x = 0, own_y = 0, own_z = 0;  // sum_j m_j f_i x_ij
