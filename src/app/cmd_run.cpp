@@ -227,6 +227,18 @@ int run(const std::vector<std::string>& args) {
   getrusage(RUSAGE_SELF, &ru);
   const double peak_mb = static_cast<double>(ru.ru_maxrss) / 1024.0;
 
+  // Deactivated particles are named (the first of them), as LS-DYNA reports MAXV and the box.
+  long deactivated = 0;
+  for (const auto& [why, n] : solver.deactivations()) deactivated += n;
+  if (deactivated > 0) {
+    std::string lines = std::to_string(deactivated) + " particle(s) deactivated";
+    if (deactivated > static_cast<long>(solver.deactivation_log().size()))
+      lines += "; the first " + std::to_string(solver.deactivation_log().size());
+    lines += ":\n";
+    for (const auto& l : solver.deactivation_log()) lines += "  " + l + "\n";
+    std::fputs(lines.c_str(), log);
+    if (!quiet) std::fputs(lines.c_str(), stderr);
+  }
   if (!term.normal) {
     std::fprintf(stderr, "crater run: stopped: %s\n", term.message.c_str());
     std::fprintf(log, "stopped: %s\n", term.message.c_str());

@@ -14,6 +14,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr std::size_t kBlock = 4096;
+// A time for a message: six significant digits, whatever its scale (std::to_string would
+// print a microsecond in ms as 0.000001 and less as 0.000000).
+std::string time_text(double t) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", t);
+  return b;
+}
 // LS-DYNA's step, TSSFAC x (V / A_max) / c, is not conservative for an element whose nodes
 // are not shared (a free corner): its dilatational mode is stable only below
 // (V / A_max) sqrt(rho / (3 lambda + 2 mu)), about 0.73 x L / c for nu = 0.3.
@@ -106,6 +113,13 @@ std::string ExplicitSolver::particle_where(std::size_t k) const {
   return buf;
 }
 
+void ExplicitSolver::count_deactivation(std::size_t k, const char* why) {
+  ++deactivations_[why];
+  if (deactivation_log_.size() < kDeactivationLogLines)
+    deactivation_log_.push_back(particle_where(k) + " deactivated (" + why + ") at time " + time_text(s_.time) +
+                                ", cycle " + std::to_string(s_.cycle));
+}
+
 void ExplicitSolver::deactivate(std::size_t k) {
   auto& p = s_.particles;
   auto& nd = s_.nodes;
@@ -162,7 +176,7 @@ void ExplicitSolver::element_pass(double dt, Termination& t) {
   if (rep.inverted >= 0) {
     t = {"negative volume", false,
          "negative volume: " + element_where(static_cast<std::size_t>(rep.inverted)) + " at time " +
-             std::to_string(s_.time) + ", cycle " + std::to_string(s_.cycle) + kInstabilityHint};
+             time_text(s_.time) + ", cycle " + std::to_string(s_.cycle) + kInstabilityHint};
     return;
   }
   t0 = Clock::now();
@@ -194,14 +208,14 @@ void ExplicitSolver::element_pass(double dt, Termination& t) {
     times_.particles += since(t0);
     s_.energy.internal += ordered_sum(s_.particles.de_internal);
     for (const auto& [k, why] : srep.deactivated) {
-      ++deactivations_[why];
+      count_deactivation(k, why);
       deactivate(k);
     }
     if (srep.overfull >= 0) {
       t = {"neighbours", false,
            particle_where(static_cast<std::size_t>(srep.overfull)) + " has " + std::to_string(srep.count) +
                " neighbours, more than NMNEIGH = " + std::to_string(m_.control_sph.nmneigh) +
-               " (*CONTROL_SPH) at time " + std::to_string(s_.time) + ", cycle " + std::to_string(s_.cycle) +
+               " (*CONTROL_SPH) at time " + time_text(s_.time) + ", cycle " + std::to_string(s_.cycle) +
                ": raise NMNEIGH, or look for particles crowding together"};
       return;
     }
@@ -377,7 +391,7 @@ Termination ExplicitSolver::run(StepObserver& obs, bool resume) {
         for (const auto& q : order) {
           if (ts.tssfac * q.dt >= dt_min) break;
           if (q.particle) {
-            ++deactivations_["time step"];
+            count_deactivation(q.index, "time step");
             deactivate(q.index);
             p.dt[q.index] = INFINITY;
             continue;

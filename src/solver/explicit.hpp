@@ -39,6 +39,10 @@ class ExplicitSolver {
   const Setup& setup() const { return setup_; }
   const sph::SphSystem& sph() const { return sph_; }
   const std::map<std::string, long>& deactivations() const { return deactivations_; }
+  // The first deactivations of the run, one line each: which particle, where, why and when
+  // (kept for the log; the counts above cover them all).
+  const std::vector<std::string>& deactivation_log() const { return deactivation_log_; }
+  static constexpr std::size_t kDeactivationLogLines = 20;
   const PhaseTimes& times() const { return times_; }
   // Reaction forces of constrained and prescribed nodes at the last step.
   const std::vector<double>& reactions() const { return reaction_; }
@@ -73,7 +77,9 @@ class ExplicitSolver {
   std::vector<double> reaction_;  // 3 per node
   std::vector<std::uint8_t> driven_;  // prescribed-motion directions per node (bits 1 x, 2 y, 4 z)
   std::vector<double> scratch_;
-  std::map<std::string, long> deactivations_;  // particles taken out of the computation, by reason
+  std::map<std::string, long> deactivations_;
+  std::vector<std::string> deactivation_log_;
+  void count_deactivation(std::size_t particle, const char* why);  // particles taken out of the computation, by reason
   std::vector<double> vold_;  // v(n-1/2) during the nodal update
 };
 

@@ -453,6 +453,13 @@ TEST(SphDeactivation, ParticlePushedPastMaxvIsDeactivatedAndTheBooksClose) {
   EXPECT_GT(t_off, 0.002 - 2 * s.dt);
   EXPECT_LT(t_off, 0.002 + 2 * s.dt);
   EXPECT_EQ(solver.deactivations().at("MAXV"), 1);
+  // ... and named, for the log.
+  ASSERT_EQ(solver.deactivation_log().size(), 1u);
+  EXPECT_EQ(solver.deactivation_log()[0].rfind("particle " + std::to_string(driven) + " (part 1) at (", 0), 0u)
+      << solver.deactivation_log()[0];
+  char when[64];
+  std::snprintf(when, sizeof when, " deactivated (MAXV) at time %.6g", t_off);
+  EXPECT_NE(solver.deactivation_log()[0].find(when), std::string::npos) << solver.deactivation_log()[0];
   EXPECT_NEAR(s.energy.eroded_mass, verif::kRho, 1e-15);
   // It left with its velocity, just past MAXV (dragged through the lattice, it also moves sideways).
   const double* pe = s.energy.eroded_momentum;
