@@ -235,15 +235,20 @@ bool SphSystem::skin_used(const solver::State& s) const {
   // outside while 2 (largest displacement) + 2 (largest growth of h) <= skin.
   const auto& p = s.particles;
   double d2 = 0, dh = 0;
-  for (std::size_t k = 0; k < n_; ++k) {
+  int started = 0;
+  const long n = static_cast<long>(n_);
+  // Maxima do not depend on the order they are taken in: the same answer for any thread count.
+#pragma omp parallel for schedule(static) reduction(max : d2, dh, started)
+  for (long lk = 0; lk < n; ++lk) {
+    const auto k = static_cast<std::size_t>(lk);
     if (!pts_.active[k]) continue;
     // A particle that starts (START) after the rebuild is in no list yet.
-    if (!built_active_[k]) return true;
+    if (!built_active_[k]) started = 1;
     const double dx = pts_.x[k] - ref_x_[3 * k], dy = pts_.y[k] - ref_x_[3 * k + 1], dz = pts_.z[k] - ref_x_[3 * k + 2];
     d2 = std::max(d2, dx * dx + dy * dy + dz * dz);
     dh = std::max(dh, p.h[k] - ref_h_[k]);
   }
-  return 2 * std::sqrt(d2) + 2 * dh > skin_;
+  return started || 2 * std::sqrt(d2) + 2 * dh > skin_;
 }
 
 void SphSystem::rebuild(const solver::State& s) {
@@ -461,7 +466,9 @@ void SphSystem::forces(solver::State& s, double dt) {
 
 const double* SphSystem::inverse_h() {
   inv_h_.resize(pts_.n);
-  for (std::size_t k = 0; k < pts_.n; ++k) inv_h_[k] = 1 / pts_.h[k];
+  const long n = static_cast<long>(pts_.n);
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < n; ++k) inv_h_[static_cast<std::size_t>(k)] = 1 / pts_.h[static_cast<std::size_t>(k)];
   return inv_h_.data();
 }
 
@@ -478,7 +485,12 @@ std::size_t SphSystem::bytes() const {
 void SphSystem::scatter(solver::State& s) const {
   const auto& p = s.particles;
   auto& nd = s.nodes;
-  for (std::size_t k = 0; k < n_; ++k) {
+  // A node is one particle's at most, and no element's (resolve checks both): no two
+  // iterations write the same node.
+  const long n = static_cast<long>(n_);
+#pragma omp parallel for schedule(static)
+  for (long lk = 0; lk < n; ++lk) {
+    const auto k = static_cast<std::size_t>(lk);
     const auto i = static_cast<std::size_t>(p.node[k]);
     nd.fx[i] += p.force[3 * k];
     nd.fy[i] += p.force[3 * k + 1];
