@@ -203,6 +203,20 @@ struct InitialVelocity {
   std::vector<Index> nodes, exempt_nodes;  // resolved
 };
 
+// *RIGIDWALL_PLANAR: a stationary, infinite stonewall through `tail` with its normal along
+// tail -> head (pointing to the side the slave nodes are on). A slave node that would cross it
+// in a step loses the normal velocity that would take it through (LS-DYNA's kinematic
+// stonewall); friction is not built.
+struct RigidWall {
+  DeckId nsid = 0;    // slave node set; 0: every node
+  DeckId nsidex = 0;  // nodes exempted from it
+  double offset = 0;  // slaves within OFFSET of the wall are still slaves
+  double birth = 0, death = 1e20;
+  std::array<double, 3> tail{}, head{};
+  SourceLoc loc;
+  std::vector<Index> nodes;  // resolved: the slaves
+};
+
 struct Termination {
   double endtim = 0;
   long endcyc = 0;
@@ -266,6 +280,7 @@ struct Model {
   ControlSph control_sph;
   std::vector<Box> boxes;
   std::vector<SphSymmetryPlane> sph_symmetry_planes;
+  std::vector<RigidWall> rigid_walls;
   std::vector<Material> materials;
   std::vector<Hourglass> hourglasses;
   std::vector<IdSet> node_sets, part_sets, solid_sets;

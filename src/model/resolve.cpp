@@ -280,6 +280,22 @@ class Resolver {
       target_nodes(p.target, p.is_set, p.loc, kw, p.is_set ? "NSID" : "NID", p.nodes);
       p.curve = curve(p.lcid, p.loc, kw, "LCID");
     }
+    // Rigid walls: NSID 0 means every node; NSIDEX takes nodes out again.
+    for (auto& w : m_.rigid_walls) {
+      std::vector<Index> slaves, exempt;
+      if (w.nsid == 0) {
+        slaves.resize(m_.nodes.size());
+        for (std::size_t i = 0; i < slaves.size(); ++i) slaves[i] = static_cast<Index>(i);
+      } else if (!target_nodes(w.nsid, true, w.loc, "RIGIDWALL_PLANAR", "NSID", slaves)) {
+        continue;
+      }
+      if (w.nsidex != 0 && !target_nodes(w.nsidex, true, w.loc, "RIGIDWALL_PLANAR", "NSIDEX", exempt)) continue;
+      std::vector<char> out(m_.nodes.size(), 0);
+      for (Index n : exempt) out[static_cast<std::size_t>(n)] = 1;
+      w.nodes.clear();
+      for (Index n : slaves)
+        if (!out[static_cast<std::size_t>(n)]) w.nodes.push_back(n);
+    }
   }
 
   // The nodes of a part: those of its elements, or its particles'.

@@ -54,6 +54,19 @@ ExplicitSolver::ExplicitSolver(const model::Model& m, State& s, OrderKind order)
   driven_.assign(s.nodes.n, 0);
   for (const auto& pm : m.prescribed)
     for (auto i : pm.nodes) driven_[static_cast<std::size_t>(setup_.node(i))] |= static_cast<std::uint8_t>(1u << (pm.dof - 1));
+  // A rigid wall's slaves are its nodes that start on its side (or within OFFSET behind it).
+  for (const auto& w : m.rigid_walls) {
+    std::vector<std::uint8_t> slave(s.nodes.n, 0);
+    const double n[3] = {w.head[0] - w.tail[0], w.head[1] - w.tail[1], w.head[2] - w.tail[2]};
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (auto idx : w.nodes) {
+      const auto i = static_cast<std::size_t>(setup_.node(idx));
+      const double d = ((s.nodes.x[i] - w.tail[0]) * n[0] + (s.nodes.y[i] - w.tail[1]) * n[1] +
+                        (s.nodes.z[i] - w.tail[2]) * n[2]) / len;
+      slave[i] = d >= -w.offset;
+    }
+    wall_slave_.push_back(std::move(slave));
+  }
 }
 
 std::string ExplicitSolver::element_where(std::size_t e) const {
@@ -282,6 +295,30 @@ void ExplicitSolver::update_nodes(double dt_avg, double dt_next) {
       }
     }
   }
+  // Rigid walls (stonewalls): a slave that would cross the wall in the coming step keeps only
+  // the normal velocity that brings it onto the wall; what was taken away is the wall's
+  // impulse, whose work is booked below with the constraints'.
+  wall_dv_.assign(m_.rigid_walls.empty() ? 0 : 3 * nd.n, 0.0);
+  for (std::size_t wall_index = 0; wall_index < m_.rigid_walls.size(); ++wall_index) {
+    const auto& w = m_.rigid_walls[wall_index];
+    if (t_half < w.birth || t_half > w.death) continue;
+    double nw[3] = {w.head[0] - w.tail[0], w.head[1] - w.tail[1], w.head[2] - w.tail[2]};
+    const double len = std::sqrt(nw[0] * nw[0] + nw[1] * nw[1] + nw[2] * nw[2]);
+    for (double& c : nw) c /= len;
+    for (auto idx : w.nodes) {
+      const auto i = static_cast<std::size_t>(setup_.node(idx));
+      if (!nd.active[i]) continue;
+      const double d = (nd.x[i] - w.tail[0]) * nw[0] + (nd.y[i] - w.tail[1]) * nw[1] + (nd.z[i] - w.tail[2]) * nw[2];
+      if (!wall_slave_[wall_index][i]) continue;  // it started behind the wall
+      const double vn = nd.vx[i] * nw[0] + nd.vy[i] * nw[1] + nd.vz[i] * nw[2];
+      // The normal velocity that lands it on the wall (and takes a round-off overshoot back).
+      const double allowed = -d / dt_next;
+      if (vn >= allowed) continue;
+      const double dv = allowed - vn;
+      nd.vx[i] += dv * nw[0], nd.vy[i] += dv * nw[1], nd.vz[i] += dv * nw[2];
+      wall_dv_[3 * i] += dv * nw[0], wall_dv_[3 * i + 1] += dv * nw[1], wall_dv_[3 * i + 2] += dv * nw[2];
+    }
+  }
   // Reactions at t(n): what the constraints added to the free motion. Their work over the
   // last full step, trapezoidal in force with the exact mid-step velocity, is external work
   // through t(n), consistent with the kinetic energy at t(n) below.
@@ -293,6 +330,11 @@ void ExplicitSolver::update_nodes(double dt_avg, double dt_next) {
     for (std::size_t d = 0; d < 3; ++d) {
       const bool constrained = nd.active[i] && ((nd.fixed[i] | driven_[i]) & (1u << d));
       const double r = constrained && dt_avg > 0 ? nd.mass[i] * (v[d] - vold[3 * i + d]) / dt_avg - f[d] : 0.0;
+      // A wall's impulse m dv at t(n) is a force m dv / dt_avg there: its work is that force's
+      // power at t(n) over dt_avg, m dv (v(n-1/2) + v(n+1/2)) / 2, as for every force in this
+      // scheme (a node held on the wall, at rest either side, costs nothing). The averaged
+      // kinetic energy at t(n) shows part of a landing's loss, the next step's the rest.
+      if (!constrained && !wall_dv_.empty()) work += nd.mass[i] * wall_dv_[3 * i + d] * 0.5 * (v[d] + vold[3 * i + d]);
       if (s_.cycle > 0) work += 0.5 * (reaction_[3 * i + d] + r) * vold[3 * i + d] * s_.dt;
       reaction_[3 * i + d] = r;
     }

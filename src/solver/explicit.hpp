@@ -81,6 +81,8 @@ class ExplicitSolver {
   std::vector<std::string> deactivation_log_;
   void count_deactivation(std::size_t particle, const char* why);  // particles taken out of the computation, by reason
   std::vector<double> vold_;  // v(n-1/2) during the nodal update
+  std::vector<double> wall_dv_;  // 3 per node: the velocity rigid walls took away this step
+  std::vector<std::vector<std::uint8_t>> wall_slave_;  // per wall, per node: whether it is the wall's slave
 };
 
 // Sum in a fixed order of fixed blocks: the same bits whatever the thread count.

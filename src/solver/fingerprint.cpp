@@ -78,7 +78,20 @@ std::vector<FingerprintPart> fingerprint(const model::Model& m) {
     for (const auto& s : m.spcs) h << s.target << s.is_set << s.dof << s.nodes;
     for (const auto& p : m.prescribed) h << p.target << p.is_set << p.dof << p.vad << p.lcid << p.sf << p.death << p.birth << p.nodes;
     for (const auto& v : m.initial_velocities) h << static_cast<int>(v.kind) << v.target << v.v << v.omega << v.nodes;
-    add("boundary conditions and initial velocities", h);
+    for (const auto& w : m.rigid_walls) h << w.nsid << w.nsidex << w.offset << w.birth << w.death << w.tail << w.head << w.nodes;
+    add("boundary conditions, rigid walls and initial velocities", h);
+  }
+  {
+    Hasher h;
+    const auto& sp = m.particles;
+    h << sp.node_id << sp.part_id << sp.mass << sp.is_volume;
+    for (const auto& sec : m.sph_sections)
+      h << sec.id << sec.cslh << sec.hmin << sec.hmax << sec.sphini << sec.death << sec.start << sec.sphkern;
+    const auto& c = m.control_sph;
+    h << c.ncbs << c.boxid << c.death << c.form << c.start << c.maxv << c.cont << c.deriv << c.ierod << c.nmneigh;
+    for (const auto& b : m.boxes) h << b.id << b.xmin << b.xmax << b.ymin << b.ymax << b.zmin << b.zmax;
+    for (const auto& pl : m.sph_symmetry_planes) h << pl.tail << pl.head;
+    add("SPH particles, sections, controls and symmetry planes", h);
   }
   {
     Hasher h;

@@ -1,0 +1,60 @@
+// *RIGIDWALL_PLANAR (stonewall). An elastic steel block of 2 x 2 x 2 hexahedra falls at
+// 10 m/s onto the wall z = 0. The wall stops the bottom layer's nodes where they meet it
+// (LS-DYNA's kinematic stonewall: the normal velocity that would carry a node through is
+// taken away), so that layer's kinetic energy, 1/2 m_b v^2 with m_b a quarter of the block's
+// mass, is lost in the impact and booked as the wall's (negative) external work; the rest of
+// the block compresses and rebounds. No node passes the wall.
+//
+// The run uses TSSFAC 0.2: the impact excites the highest modes of so coarse a mesh, and the
+// kinetic energy from averaged half-step velocities is off by (omega dt)^2 / 8 of their
+// energy, about 25 % of the energy ratio at TSSFAC 0.9 and 1 % at 0.2 (it oscillates, it does
+// not grow, and the external work is the same at both). The impulse of a step shows in the
+// averaged kinetic energy over that step and the next, so the ratio is checked from two steps
+// after the contact on.
+#include <gtest/gtest.h>
+
+#include "verification/verification_support.hpp"
+
+namespace crater {
+namespace {
+
+using verif::num;
+
+TEST(RigidWall, StonewallStopsTheContactLayerAndBooksItsKineticEnergy) {
+  verif::Block block(2, 2, 2, 1.0, 1.0, 1.0);
+  for (int k = 0; k <= 2; ++k)
+    for (int j = 0; j <= 2; ++j)
+      for (int i = 0; i <= 2; ++i) block.moved[block.id(i, j, k)] = {i * 1.0, j * 1.0, 1.0 + k};
+  verif::Controls c;
+  c.endtim = 0.15;  // the block meets the wall at t = 0.1 and is back off it before the end
+  c.tssfac = 0.2;
+  const double v = 10.0;
+  const std::string deck = "*KEYWORD\n" + block.deck_text() + verif::part_and_material() + c.text() +
+                           "*INITIAL_VELOCITY\n0\n0.0,0.0," + num(-v) + "\n*RIGIDWALL_PLANAR\n0\n0,0,0,0,0,1\n*END\n";
+  auto r = verif::read_ok(deck);
+  solver::State s;
+  solver::ExplicitSolver solver(r->model, s);
+  double lowest = INFINITY, ratio_dev = 0;
+  verif::Observe obs([&](const solver::State& st) {
+    for (std::size_t i = 0; i < st.nodes.n; ++i) lowest = std::min(lowest, st.nodes.z[i]);
+    // The impulse of a step shows in the averaged kinetic energy over that step and the next:
+    // the ratio is checked from two steps after the first contact on.
+    if (st.time > 0.1 + 2 * st.dt) ratio_dev = std::max(ratio_dev, std::fabs(st.energy.ratio() - 1));
+  });
+  const auto term = solver.run(obs);
+  ASSERT_TRUE(term.normal) << term.message;
+  const double mass = verif::kRho * 8.0, bottom = mass / 4;
+  const double lost = 0.5 * bottom * v * v;
+  double pz = 0;
+  for (std::size_t i = 0; i < s.nodes.n; ++i) pz += s.nodes.mass[i] * s.nodes.vz[i];
+  std::printf("[ rigid wall ] wall work %.4e (1/2 m_b v^2 = %.4e), lowest node z %.2e, energy ratio within %.3f %%, "
+              "final z-momentum %.3e\n",
+              s.energy.external_work, -lost, lowest, 100 * ratio_dev, pz);
+  EXPECT_GE(lowest, -1e-12);
+  EXPECT_NEAR(s.energy.external_work, -lost, 0.03 * lost);
+  EXPECT_LT(ratio_dev, 0.015);
+  EXPECT_GT(pz, 0.0);  // it bounced
+}
+
+}  // namespace
+}  // namespace crater
