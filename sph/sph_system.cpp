@@ -180,7 +180,6 @@ SphSystem::SphSystem(const model::Model& m, const solver::Setup& setup) : n_(m.p
     SphPartSetup ps;
     if (part.is_sph()) {
       const auto& sec = m.sph_sections[static_cast<std::size_t>(part.sph_section)];
-      ps.sph = true;
       ps.hmin = sec.hmin;
       ps.hmax = sec.hmax;
       ps.start = sec.start;

@@ -25,7 +25,6 @@ namespace crater::sph {
 enum class Form { Standard = 0, Renormalized = 1, Symmetric = 2, SymmetricRenormalized = 3 };
 
 struct SphPartSetup {
-  bool sph = false;
   double hmin = 0.2, hmax = 2.0;  // factors of h0
   double start = 0, death = 1e20;
   double alpha = 0.06, beta = 1.5;  // artificial viscosity: linear (Q2) and quadratic (Q1)
@@ -63,11 +62,9 @@ class SphSystem {
   void scatter(solver::State& s) const;
   // The smallest particle step h / (c + |v|), or infinity.
   double stable_dt(const solver::State& s) const;
-  std::size_t ghosts() const { return ghosts_.size(); }
   long rebuilds() const { return rebuilds_; }
   void set_rebuilds(long n) { rebuilds_ = n; }  // restored from a restart (which adds one of its own)
   double search_seconds() const { return search_seconds_; }
-  Form form() const { return form_; }
   // Bytes this system holds (gathered points, ghosts, neighbour list, rebuild reference).
   std::size_t bytes() const;
 

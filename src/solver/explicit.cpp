@@ -54,17 +54,19 @@ ExplicitSolver::ExplicitSolver(const model::Model& m, State& s, OrderKind order)
   driven_.assign(s.nodes.n, 0);
   for (const auto& pm : m.prescribed)
     for (auto i : pm.nodes) driven_[static_cast<std::size_t>(setup_.node(i))] |= static_cast<std::uint8_t>(1u << (pm.dof - 1));
-  // A rigid wall's slaves are its nodes that start on its side (or within OFFSET behind it).
+  // A rigid wall's unit normal, and its slaves: its nodes that start on its side (or within
+  // OFFSET behind it).
   for (const auto& w : m.rigid_walls) {
-    std::vector<std::uint8_t> slave(s.nodes.n, 0);
-    const double n[3] = {w.head[0] - w.tail[0], w.head[1] - w.tail[1], w.head[2] - w.tail[2]};
+    std::array<double, 3> n = {w.head[0] - w.tail[0], w.head[1] - w.tail[1], w.head[2] - w.tail[2]};
     const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& c : n) c /= len;
+    std::vector<std::uint8_t> slave(s.nodes.n, 0);
     for (auto idx : w.nodes) {
       const auto i = static_cast<std::size_t>(setup_.node(idx));
-      const double d = ((s.nodes.x[i] - w.tail[0]) * n[0] + (s.nodes.y[i] - w.tail[1]) * n[1] +
-                        (s.nodes.z[i] - w.tail[2]) * n[2]) / len;
+      const double d = (s.nodes.x[i] - w.tail[0]) * n[0] + (s.nodes.y[i] - w.tail[1]) * n[1] + (s.nodes.z[i] - w.tail[2]) * n[2];
       slave[i] = d >= -w.offset;
     }
+    wall_normal_.push_back(n);
     wall_slave_.push_back(std::move(slave));
   }
 }
@@ -133,29 +135,37 @@ void ExplicitSolver::count_deactivation(std::size_t k, const char* why) {
                                 ", cycle " + std::to_string(s_.cycle));
 }
 
+void ExplicitSolver::take_mass(std::size_t i, double dm) {
+  // The mass leaves with its momentum and kinetic energy: active + eroded books always add up
+  // to the start. A node left without mass takes no further part in the motion.
+  auto& nd = s_.nodes;
+  auto& en = s_.energy;
+  en.eroded_kinetic += 0.5 * dm * (nd.vx[i] * nd.vx[i] + nd.vy[i] * nd.vy[i] + nd.vz[i] * nd.vz[i]);
+  en.eroded_momentum[0] += dm * nd.vx[i];
+  en.eroded_momentum[1] += dm * nd.vy[i];
+  en.eroded_momentum[2] += dm * nd.vz[i];
+  nd.mass[i] -= dm;
+  if (nd.mass[i] <= 1e-12 * dm) {
+    nd.mass[i] = 0;
+    nd.active[i] = 0;
+  }
+}
+
 void ExplicitSolver::deactivate(std::size_t k) {
   auto& p = s_.particles;
-  auto& nd = s_.nodes;
   auto& en = s_.energy;
   const auto i = static_cast<std::size_t>(p.node[k]);
   p.active[k] = 0;
   p.force[3 * k] = p.force[3 * k + 1] = p.force[3 * k + 2] = 0;
   en.eroded_internal += p.internal_energy[k];
   en.internal -= p.internal_energy[k];
-  // The particle's node leaves with it, carrying its mass, momentum and kinetic energy.
-  const double m = nd.mass[i];
-  en.eroded_mass += m;
-  en.eroded_kinetic += 0.5 * m * (nd.vx[i] * nd.vx[i] + nd.vy[i] * nd.vy[i] + nd.vz[i] * nd.vz[i]);
-  en.eroded_momentum[0] += m * nd.vx[i];
-  en.eroded_momentum[1] += m * nd.vy[i];
-  en.eroded_momentum[2] += m * nd.vz[i];
-  nd.mass[i] = 0;
-  nd.active[i] = 0;
+  // The particle's node leaves with it, all of its mass.
+  en.eroded_mass += s_.nodes.mass[i];
+  take_mass(i, s_.nodes.mass[i]);
 }
 
 void ExplicitSolver::erode(std::size_t e) {
   auto& h = s_.hexes;
-  auto& nd = s_.nodes;
   auto& en = s_.energy;
   h.eroded[e] = 1;
   en.eroded_internal += h.internal_energy[e];
@@ -163,22 +173,8 @@ void ExplicitSolver::erode(std::size_t e) {
   en.internal -= h.internal_energy[e];
   en.hourglass -= h.hourglass_energy[e];
   en.eroded_mass += h.mass[e];
-  // The element's share of its nodes' mass leaves with it, and so do that share's momentum
-  // and kinetic energy: active + eroded books always add up to the start.
-  const double dm = h.mass[e] / 8;
-  for (std::size_t a = 0; a < 8; ++a) {
-    const auto i = static_cast<std::size_t>(h.conn[8 * e + a]);
-    const double v2 = nd.vx[i] * nd.vx[i] + nd.vy[i] * nd.vy[i] + nd.vz[i] * nd.vz[i];
-    en.eroded_kinetic += 0.5 * dm * v2;
-    en.eroded_momentum[0] += dm * nd.vx[i];
-    en.eroded_momentum[1] += dm * nd.vy[i];
-    en.eroded_momentum[2] += dm * nd.vz[i];
-    nd.mass[i] -= dm;
-    if (nd.mass[i] <= 1e-12 * dm) {
-      nd.mass[i] = 0;
-      nd.active[i] = 0;
-    }
-  }
+  // The element's share of its nodes' mass leaves with it.
+  for (std::size_t a = 0; a < 8; ++a) take_mass(static_cast<std::size_t>(h.conn[8 * e + a]), h.mass[e] / 8);
 }
 
 void ExplicitSolver::element_pass(double dt, Termination& t) {
@@ -302,9 +298,7 @@ void ExplicitSolver::update_nodes(double dt_avg, double dt_next) {
   for (std::size_t wall_index = 0; wall_index < m_.rigid_walls.size(); ++wall_index) {
     const auto& w = m_.rigid_walls[wall_index];
     if (t_half < w.birth || t_half > w.death) continue;
-    double nw[3] = {w.head[0] - w.tail[0], w.head[1] - w.tail[1], w.head[2] - w.tail[2]};
-    const double len = std::sqrt(nw[0] * nw[0] + nw[1] * nw[1] + nw[2] * nw[2]);
-    for (double& c : nw) c /= len;
+    const auto& nw = wall_normal_[wall_index];
     for (auto idx : w.nodes) {
       const auto i = static_cast<std::size_t>(setup_.node(idx));
       if (!nd.active[i]) continue;

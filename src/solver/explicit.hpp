@@ -61,6 +61,7 @@ class ExplicitSolver {
   void element_pass(double dt, Termination& t);
   void erode(std::size_t e);
   void deactivate(std::size_t particle);
+  void take_mass(std::size_t node, double dm);  // to the eroded books, with its momentum and kinetic energy
   double stable_dt() const;
   void update_nodes(double dt_avg, double dt_next);
   void move_nodes(double dt_next);
@@ -82,6 +83,7 @@ class ExplicitSolver {
   void count_deactivation(std::size_t particle, const char* why);  // particles taken out of the computation, by reason
   std::vector<double> vold_;  // v(n-1/2) during the nodal update
   std::vector<double> wall_dv_;  // 3 per node: the velocity rigid walls took away this step
+  std::vector<std::array<double, 3>> wall_normal_;  // per wall: the unit normal
   std::vector<std::vector<std::uint8_t>> wall_slave_;  // per wall, per node: whether it is the wall's slave
 };
 

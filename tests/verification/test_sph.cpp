@@ -157,13 +157,17 @@ TEST(SphEnergy, EnergyErrorIsSecondOrderInTheTimeStep) {
   EXPECT_LT(coarse.energy_drift / fine.energy_drift, 4.5);
 }
 
-// The renormalised forms trade conservation for consistency: report their drift (no bound).
+// The renormalised forms: their pair forces are still equal and opposite (momentum to
+// round-off), but the corrected gradients are not the exact derivative of a discrete energy
+// once M changes with the motion, so their energy drift is reported (0.44 % over 1 000 cycles
+// here, against 0.29 % over 5 000 for FORM 0); the 2 % bound only catches a run gone unstable.
 TEST(SphEnergy, RenormalizedFormsReportTheirDrift) {
   for (int form : {1, 3}) {
     const auto b = free_cube(form, 1000);
     std::printf("[ SPH energy, FORM %d ] energy drift %.3e, momentum drift %.3e over 1000 cycles\n", form,
                 b.energy_drift, b.momentum_drift);
-    EXPECT_TRUE(std::isfinite(b.energy_drift));
+    EXPECT_LT(b.energy_drift, 0.02);
+    EXPECT_LT(b.momentum_drift, 1e-12);
   }
 }
 
