@@ -1,5 +1,6 @@
 #include "fem/hex_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace crater::fem {
@@ -41,6 +42,42 @@ HexMeasures measure_hex(const HexNodes& x) {
   if (m.volume != 0)
     for (auto& c : m.centroid) c /= m.volume;
   return m;
+}
+
+HexMoments hex_moments(const HexNodes& x) {
+  HexMoments m;
+  const double g[3] = {-std::sqrt(0.6), 0.0, std::sqrt(0.6)}, w[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+  Vec3 pos;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) {
+        const double d = w[i] * w[j] * w[k] * jacobian(x, g[i], g[j], g[k], pos);
+        m.volume += d;
+        for (std::size_t a = 0; a < 3; ++a) {
+          m.first[a] += d * pos[a];
+          for (std::size_t b = 0; b < 3; ++b) m.second[a][b] += d * pos[a] * pos[b];
+        }
+      }
+  return m;
+}
+
+double min_scaled_jacobian(const HexNodes& x) {
+  // The three neighbours of each corner, ordered so that a right-handed cube gives +1.
+  constexpr int kAdj[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+  double q = 1.0;
+  for (std::size_t a = 0; a < 8; ++a) {
+    Vec3 e[3];
+    double len = 1.0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto& b = x[static_cast<std::size_t>(kAdj[a][k])];
+      e[k] = {b[0] - x[a][0], b[1] - x[a][1], b[2] - x[a][2]};
+      len *= std::sqrt(e[k][0] * e[k][0] + e[k][1] * e[k][1] + e[k][2] * e[k][2]);
+    }
+    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) - e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                       e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    q = std::min(q, len > 0 ? det / len : -1.0);
+  }
+  return q;
 }
 
 }  // namespace crater::fem

@@ -13,6 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+IncludeProvider g_include_provider = nullptr;
+
 struct IncludeFrame {
   std::string canonical;
   SourceLoc from;  // the *INCLUDE line that opened this file; file -1 for the main deck
@@ -35,6 +37,13 @@ class Reader {
     for (const auto& frame : chain_) {
       if (frame.canonical == key) {
         diag_.error(from, "INCLUDE", "FILENAME", "include cycle: " + describe_chain(from, path.string()));
+        return;
+      }
+    }
+    if (from.file >= 0 && g_include_provider) {
+      std::string why;
+      if (g_include_provider(path.string(), why) && !why.empty()) {
+        diag_.error(from, "INCLUDE", "FILENAME", why);
         return;
       }
     }
@@ -139,6 +148,8 @@ class Reader {
 };
 
 }  // namespace
+
+void set_include_provider(IncludeProvider provider) { g_include_provider = provider; }
 
 std::vector<Block> read_blocks(const std::string& path, SourceFiles& files, Diagnostics& diag) {
   std::vector<Block> out;

@@ -21,6 +21,13 @@ struct Block {
   std::vector<CardLine> lines;  // data lines; comments dropped, blank lines kept
 };
 
+// A source of include files made on demand (meshes/mesh_cache.cpp registers one for cached mesh
+// names). Asked before an *INCLUDE file is opened: returns false when `path` is not its kind of
+// name; true when it made sure the file is there and current (`error` empty) or could not
+// (`error` says why, and the *INCLUDE line gets the message).
+using IncludeProvider = bool (*)(const std::string& path, std::string& error);
+void set_include_provider(IncludeProvider provider);
+
 // Reads `path` and everything it includes, in deck order. Problems (missing files, include
 // cycles, data before the first keyword, characters that are not text) go to `diag`.
 std::vector<Block> read_blocks(const std::string& path, SourceFiles& files, Diagnostics& diag);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "deck/number_text.hpp"
 #include "materials/cscm/cscm_parameters.hpp"
 
 namespace crater::materials::cscm {
@@ -76,8 +77,6 @@ inline bool in_fit_range(double fpc_mpa) { return fpc_mpa >= kFitFpcLowMpa && fp
 // The *MAT_CSCM block (7 cards, "$#" field-name lines, LS-DYNA's fixed 10-column layout)
 // that `p` is, with material id `mid`.
 std::string cscm_card_text(const CscmParameters& p, long long mid);
-// v as a fixed-format field: at most 9 characters (a blank column before it) when they hold v
-// to 5e-7, otherwise the 10-character text that reads back closest.
-std::string card_number(double v);
+using deck::card_number;  // deck/number_text.hpp
 
 }  // namespace crater::materials::cscm
