@@ -34,7 +34,7 @@ const std::vector<ParamSpec> kParams = {
     {"file", ParamType::path, "", "shape file: a STEP solid or a closed STL surface (z: the flight axis, nose at its lowest z)", {}},
     {"scale", ParamType::real, "1", "file coordinates times scale = mm", {}},
     {"gap", ParamType::real, "0.5", "mm from the plate's front face (z = 0) to the nose", {}},
-    {"n", ParamType::integer, "32", "hex: cells across the diameter (even; files: across the smallest extent)", {}},
+    {"n", ParamType::integer, "32", "hex: cells across the diameter (even; files: about n across the largest extent)", {}},
     {"dx", ParamType::real, "0.25", "sph: particle spacing, mm", {}},
     {"rho", ParamType::real, "7.83e-6", "density, kg/mm3 (4340 steel)", {}},
     {"e", ParamType::real, "210", "Young's modulus, GPa (the summary's time step only)", {}},

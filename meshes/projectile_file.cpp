@@ -8,6 +8,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "meshes/hex_stats.hpp"
+
 namespace crater::meshes {
 namespace {
 
@@ -87,7 +89,8 @@ double tet_volume(const V3& a, const V3& b, const V3& c, const V3& d) {
 
 }  // namespace
 
-FileBody file_body(const FileBodyRequest& r) {
+namespace {
+FileBody read_and_mesh(const FileBodyRequest& r) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_regular_file(r.path, ec)) unreadable(r.path, "no such file");
@@ -215,23 +218,40 @@ FileBody file_body(const FileBodyRequest& r) {
   smallest = std::min({out.extent[0], out.extent[1], out.extent[2]});
   if (!(smallest > 0)) unreadable(r.path, "the body is flat");
 
-  // Tetrahedra of about h (split into hexahedra of about h / 2), in the file's units for an STL.
-  const double h = r.hexes ? 2 * smallest / r.n : std::min(2 * r.dx, smallest / 8);
+  // Tetrahedra of about h, split into hexahedra of about h / 2: n hexahedra across the body's
+  // largest extent. The particles' inside test needs tetrahedra finer than the spacing only
+  // where the surface curves (the chord's sagitta, h^2 / 8 R, is what misplaces a particle).
+  const double largest = std::max({out.extent[0], out.extent[1], out.extent[2]});
+  const double h = r.hexes ? 2 * largest / r.n : std::min(2 * r.dx, smallest / 8);
   const double hs = stl ? h / r.scale : h;
   gmsh::option::setNumber("Mesh.MeshSizeMax", hs);
   gmsh::option::setNumber("Mesh.MeshSizeMin", hs / 4);
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 12);
   gmsh::option::setNumber("Mesh.Algorithm3D", 1);
   gmsh::option::setNumber("Mesh.Optimize", 1);
+  // The split's new nodes on a curved face go onto the face (a closer volume), which can turn a
+  // thin hexahedron inside out: then the split is made again with them on the straight edges.
+  // An STL's faces are flat: straight from the start.
   if (r.hexes) gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 2);
-  try {
-    gmsh::model::mesh::generate(3);
-  } catch (...) {
-    throw std::runtime_error("gmsh could not mesh '" + r.path + "': " + gmsh_last_error());
-  }
+  gmsh::option::setNumber("Mesh.SecondOrderLinear", stl ? 1 : 0);
+  auto mesh = [&] {
+    try {
+      gmsh::model::mesh::generate(3);
+    } catch (...) {
+      throw std::runtime_error("gmsh could not mesh '" + r.path + "': " + gmsh_last_error());
+    }
+  };
+  mesh();
   std::vector<V3>* nodes = nullptr;
   if (r.hexes) {
     out.hex = hexes_of_model();
+    if (!stl && hex_stats(out.hex).nonpositive > 0) {
+      gmsh::option::setNumber("Mesh.SecondOrderLinear", 1);
+      gmsh::model::mesh::clear();
+      mesh();
+      out.hex = hexes_of_model();
+      out.warnings.push_back("hexahedra split with their new nodes on the faces turned inside out; split again with them on straight edges");
+    }
     nodes = &out.hex.nodes;
     if (out.hex.hexes.empty()) throw std::runtime_error("gmsh made no hexahedra of '" + r.path + "': " + gmsh_last_error());
   } else {
@@ -261,6 +281,19 @@ FileBody file_body(const FileBodyRequest& r) {
       out.warnings.push_back("the tetrahedra that sort the particles hold " + std::to_string(v / out.model_volume) + " of the STL's volume");
   }
   return out;
+}
+
+}  // namespace
+
+// gmsh reports its failures by throwing text: they leave here as runtime errors naming the file.
+FileBody file_body(const FileBodyRequest& r) {
+  try {
+    return read_and_mesh(r);
+  } catch (const std::string& e) {
+    throw std::runtime_error("gmsh failed on '" + r.path + "': " + e);
+  } catch (const char* e) {
+    throw std::runtime_error("gmsh failed on '" + r.path + "': " + e);
+  }
 }
 
 TetLocator::TetLocator(const std::vector<V3>& nodes, const std::vector<std::array<std::int32_t, 4>>& tets) : nodes_(nodes), tets_(tets) {
