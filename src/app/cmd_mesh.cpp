@@ -101,6 +101,6 @@ int run(const std::vector<std::string>& args) {
 
 }  // namespace
 
-CRATER_COMMAND("mesh", "build a plate with an SPH core or a projectile (gmsh) as an include deck", kUsage, run)
+CRATER_COMMAND("mesh", "build a plate with an SPH core or a projectile (gmsh) as an include deck", kUsage, run, true)
 
 }  // namespace crater::app

@@ -16,6 +16,7 @@ struct Command {
   std::string summary;
   std::string usage;
   int (*run)(const std::vector<std::string>& args);
+  bool own_help = false;  // `--help` goes to run (help that depends on the arguments before it)
 };
 
 struct RegisterCommand {

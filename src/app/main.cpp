@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     if (c.name != args[0]) continue;
     std::vector<std::string> rest(args.begin() + 1, args.end());
     for (const auto& a : rest)
-      if (a == "-h" || a == "--help") {
+      if ((a == "-h" || a == "--help") && !(c.own_help && !rest.empty() && rest[0] != a)) {
         std::printf("usage: crater %s\n\n%s\n", c.usage.c_str(), c.summary.c_str());
         return crater::app::kExitOk;
       }
