@@ -25,7 +25,7 @@ constexpr std::int64_t kLargestId = 99999999;  // i8 fields of *NODE and *ELEMEN
 const std::vector<ParamSpec> kParams = {
     {"shape", ParamType::choice, "sphere", "sphere, rcc (right circular cylinder, flat face first), fsp (1.1 g .22-cal chisel nose), file", {"sphere", "rcc", "fsp", "file"}},
     {"form", ParamType::choice, "hex", "hex (O-grid sphere, butterfly cylinder, gmsh for files) or sph (cubic lattice)", {"hex", "sph"}},
-    {"sym", ParamType::choice, "full", "full; half keeps y >= 0 (plane y = 0); quarter keeps x, y >= 0, as the plate", {"full", "half", "quarter"}},
+    {"sym", ParamType::choice, "quarter", "model: quarter keeps x, y >= 0 (planes x = 0, y = 0), half y >= 0 (plane y = 0), as the plate; or full", {"quarter", "half", "full"}},
     {"diameter", ParamType::real, "auto", "mm; auto: sphere 8, rcc 8, fsp 5.46", {}},
     {"length", ParamType::real, "auto", "mm along the axis (rcc, fsp); auto: rcc 8, fsp 6.35", {}},
     {"land", ParamType::real, "auto", "fsp: width of the flat across the chisel tip, mm; auto: the width that weighs 1.10 g at rho", {}},
@@ -39,6 +39,7 @@ const std::vector<ParamSpec> kParams = {
     {"rho", ParamType::real, "7.83e-6", "density, kg/mm3 (4340 steel)", {}},
     {"e", ParamType::real, "210", "Young's modulus, GPa (the summary's time step only)", {}},
     {"pr", ParamType::real, "0.3", "Poisson's ratio (the summary's time step only)", {}},
+    {"cslh", ParamType::real, "1.2", "sph: smoothing length over dx (the summary's time step only)", {}},
     {"idbase", ParamType::integer, "5000000", "node, element and set ids start after it (the plate's start at 1)", {}},
     {"part", ParamType::integer, "3", "part id (and its section id)", {}},
     {"mid", ParamType::integer, "3", "material id of the part stub", {}},
@@ -215,6 +216,8 @@ GeneratedMesh generate(const MeshParams& p) {
   const int n = hex ? static_cast<int>(std::clamp<std::int64_t>(p.integer("n"), -1, 100000)) : 0;
   if (hex && (n < 4 || n % 2 || n > 400)) throw bad("n", p, "needs an even number of cells across, from 4 to 400");
   const double dx = hex ? 0 : positive(p, "dx");
+  only_for(p, "cslh", !hex, "--form sph");
+  if (!hex) positive(p, "cslh");
 
   if (!file) {
     Body& b = s.body;
@@ -349,12 +352,11 @@ GeneratedMesh generate(const MeshParams& p) {
     if (st.nonpositive > 0)
       throw std::runtime_error(std::to_string(st.nonpositive) + " hexahedra have a corner with a non-positive Jacobian (worst " +
                                fmt("%.3g", st.min_quality) + ", element " + std::to_string(idbase + 1 + static_cast<std::int64_t>(st.worst)) + ")");
-    sm.object("counts").count("nodes", static_cast<std::int64_t>(mesh.nodes.size())).count("hexes", static_cast<std::int64_t>(mesh.hexes.size()));
-    sm.object("quality").num("min_scaled_jacobian", st.min_quality).flag("all_positive", st.nonpositive == 0)
-        .count("nonpositive", static_cast<std::int64_t>(st.nonpositive)).count("worst_element", idbase + 1 + static_cast<std::int64_t>(st.worst));
-    sm.object("edges").num("min", st.min_edge).num("max", st.max_edge);
-    sm.object("time_step").num("e", e).num("pr", pr).num("wave_speed", c).num("min_length", st.min_length).num("dt", st.min_length / c)
-        .count("element", idbase + 1 + static_cast<std::int64_t>(st.shortest));
+    sm.object("counts").count("nodes", static_cast<std::int64_t>(mesh.nodes.size())).count("hexahedra", static_cast<std::int64_t>(mesh.hexes.size()));
+    sm.object("hexahedra").num("min_scaled_jacobian", st.min_quality).flag("jacobians_positive", st.nonpositive == 0)
+        .count("worst_element", idbase + 1 + static_cast<std::int64_t>(st.worst)).num("smallest_edge", st.min_edge).num("largest_edge", st.max_edge);
+    sm.object("time_step").num("e", e).num("pr", pr).num("wave_speed", c).num("hex_length", st.min_length).num("hex", st.min_length / c)
+        .count("hex_element", idbase + 1 + static_cast<std::int64_t>(st.shortest));
     // Symmetry: the nodes on each plane, fixed normal to it.
     const double tol = 1e-9 * std::max(1.0, highest - lowest);
     std::int64_t set_id = idbase;
@@ -369,7 +371,7 @@ GeneratedMesh generate(const MeshParams& p) {
       MeshSpc spc;
       spc.set = ns.id, spc.dof[axis] = true;
       spc.comment = std::string("symmetry: the projectile's nodes on ") + (axis == 0 ? "x" : "y") + " = 0 move in the plane";
-      sm.object("counts").count(axis == 0 ? "nodes_on_x0" : "nodes_on_y0", static_cast<std::int64_t>(ns.nodes.size()));
+      sm.object("counts").count(axis == 0 ? "symmetry_x_nodes" : "symmetry_y_nodes", static_cast<std::int64_t>(ns.nodes.size()));
       d.node_sets.push_back(std::move(ns));
       d.spcs.push_back(spc);
     }
@@ -388,9 +390,9 @@ GeneratedMesh generate(const MeshParams& p) {
     if (s.sym != Symmetry::full) d.symmetry_planes.push_back({{0, 0, 0}, {0, 1, 0}});
     const double lattice = static_cast<double>(particles.size()) * dx * dx * dx;
     sm.object("counts").count("particles", static_cast<std::int64_t>(particles.size()));
-    sm.object("particles").num("dx", dx).num("particle_mass", pm).num("lattice_volume", lattice).num("geometric_volume", geometric_volume)
+    sm.object("particles").num("dx", dx).num("mass", pm).num("lattice_volume", lattice).num("geometric_volume", geometric_volume)
         .num("lattice_over_geometric", lattice / geometric_volume).num("mass_over_rho_dx3", pm / (s.rho * dx * dx * dx));
-    sm.object("time_step").num("e", e).num("pr", pr).num("wave_speed", c).num("dx_over_wave_speed", dx / c);
+    sm.object("time_step").num("e", e).num("pr", pr).num("wave_speed", c).num("cslh", p.real("cslh")).num("sph", p.real("cslh") * dx / c);
   }
 
   // --- what the deck weighs, as the whole body it stands for
@@ -409,13 +411,13 @@ GeneratedMesh generate(const MeshParams& p) {
   }
   geo.num("nose_z", lowest).num("tail_z", highest).num("length_along_flight", highest - lowest).num("lowest_node_z", zmin).num("highest_node_z", zmax);
 
-  SummaryJson& vol = sm.object("volume");
+  SummaryJson& vol = sm.object("volumes");
   vol.num("model", hex ? model.volume : model.volume / s.rho).num("whole_body", volume).num("geometric", full_geometric)
-      .num("relative_difference", volume / full_geometric - 1);
+      .num("relative_error", volume / full_geometric - 1);
   if (!hex) vol.text("note", "particles: their mass over rho (equal shares of the geometric mass)");
-  SummaryJson& ms = sm.object("mass");
+  SummaryJson& ms = sm.object("masses");
   ms.num("model", mass / factor).num("whole_body", mass).num("grams", mass * 1e3).num("geometric", s.rho * full_geometric)
-      .num("relative_difference", mass / (s.rho * full_geometric) - 1);
+      .num("relative_error", mass / (s.rho * full_geometric) - 1);
   put_vec(sm.object("centre_of_mass"), com);
   SummaryJson& in = sm.object("inertia");
   in.text("about", std::string("the whole body's centre of mass, kg mm2") + (hex ? "" : " (point masses)"));
@@ -439,7 +441,7 @@ GeneratedMesh generate(const MeshParams& p) {
     put_tensor(in.object("geometric"), *exact);
     const auto pe = principal(*exact);
     in.object("geometric").object("principal").num("i1", pe[0]).num("i2", pe[1]).num("i3", pe[2]);
-    in.num("relative_difference", tensor_difference(inertia, *exact));
+    in.num("relative_error", tensor_difference(inertia, *exact));
   }
   d.header.push_back("mass " + fmt("%.6g", mass * 1e3) + " g (geometric " + fmt("%.6g", s.rho * full_geometric * 1e3) + " g" +
                      (s.sym == Symmetry::full ? "" : ", whole body") + "); " +
