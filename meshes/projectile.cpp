@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "meshes/hex_stats.hpp"
@@ -37,8 +38,8 @@ const std::vector<ParamSpec> kParams = {
     {"n", ParamType::integer, "32", "hex: cells across the diameter (even; files: about n across the largest extent)", {}},
     {"dx", ParamType::real, "0.25", "sph: particle spacing, mm", {}},
     {"rho", ParamType::real, "7.83e-6", "density, kg/mm3 (4340 steel)", {}},
-    {"e", ParamType::real, "210", "Young's modulus, GPa (the summary's time step only)", {}},
-    {"pr", ParamType::real, "0.3", "Poisson's ratio (the summary's time step only)", {}},
+    {"modulus", ParamType::real, "210", "Young's modulus, GPa (the summary's time step only)", {}},
+    {"poisson", ParamType::real, "0.3", "Poisson's ratio (the summary's time step only)", {}},
     {"cslh", ParamType::real, "1.2", "sph: smoothing length over dx (the summary's time step only)", {}},
     {"idbase", ParamType::integer, "5000000", "node, element and set ids start after it (the plate's start at 1)", {}},
     {"part", ParamType::integer, "3", "part id (and its section id)", {}},
@@ -205,8 +206,8 @@ GeneratedMesh generate(const MeshParams& p) {
   if (!(s.gap > 0))
     throw bad("gap", p, "the nose must start clear of the plate (the plate's front face is z = 0): gap must be > 0");
   s.rho = positive(p, "rho");
-  const double e = positive(p, "e"), pr = p.real("pr");
-  if (!(pr >= 0 && pr < 0.5)) throw bad("pr", p, "must lie in [0, 0.5)");
+  const double e = positive(p, "modulus"), pr = p.real("poisson");
+  if (!(pr >= 0 && pr < 0.5)) throw bad("poisson", p, "must lie in [0, 0.5)");
   const std::int64_t idbase = p.integer("idbase"), part = p.integer("part"), mid = p.integer("mid");
   if (idbase < 0) throw bad("idbase", p, "must be >= 0");
   if (part <= 0) throw bad("part", p, "must be > 0");
@@ -314,7 +315,13 @@ GeneratedMesh generate(const MeshParams& p) {
   const std::string what = file ? "file " + p.text("file") : s.body.describe();
   MeshPart mp;
   mp.id = part, mp.section = part, mp.material = mid, mp.eos = p.integer("eos"), mp.hourglass = p.integer("hg");
-  mp.title = "projectile: " + what + (s.sym == Symmetry::full ? "" : ", " + p.text("sym") + " model");
+  // A heading LS-DYNA reads whole (70 columns): the shape and its sizes, the rest is in the header.
+  std::string title = "projectile " + (file ? std::filesystem::path(p.text("file")).filename().string()
+                                            : s.shape + " D " + fmt("%g", s.body.diameter) +
+                                                  (s.shape == "sphere" ? "" : " L " + fmt("%g", s.body.length)) +
+                                                  (s.shape == "fsp" ? " W " + fmt("%.4g", s.body.land) : ""));
+  title += ", " + s.form + ", " + p.text("sym");
+  mp.title = title.substr(0, 70);
   d.parts.push_back(mp);
   d.header.push_back("projectile: " + what + ", " + (hex ? "hexahedra" : "SPH particles") + ", " + p.text("sym"));
   if (s.shape == "fsp")
@@ -355,7 +362,7 @@ GeneratedMesh generate(const MeshParams& p) {
     sm.object("counts").count("nodes", static_cast<std::int64_t>(mesh.nodes.size())).count("hexahedra", static_cast<std::int64_t>(mesh.hexes.size()));
     sm.object("hexahedra").num("min_scaled_jacobian", st.min_quality).flag("jacobians_positive", st.nonpositive == 0)
         .count("worst_element", idbase + 1 + static_cast<std::int64_t>(st.worst)).num("smallest_edge", st.min_edge).num("largest_edge", st.max_edge);
-    sm.object("time_step").num("e", e).num("pr", pr).num("wave_speed", c).num("hex_length", st.min_length).num("hex", st.min_length / c)
+    sm.object("time_step").num("modulus", e).num("poisson", pr).num("wave_speed", c).num("hex_length", st.min_length).num("hex", st.min_length / c)
         .count("hex_element", idbase + 1 + static_cast<std::int64_t>(st.shortest));
     // Symmetry: the nodes on each plane, fixed normal to it.
     const double tol = 1e-9 * std::max(1.0, highest - lowest);
@@ -392,7 +399,7 @@ GeneratedMesh generate(const MeshParams& p) {
     sm.object("counts").count("particles", static_cast<std::int64_t>(particles.size()));
     sm.object("particles").num("dx", dx).num("mass", pm).num("lattice_volume", lattice).num("geometric_volume", geometric_volume)
         .num("lattice_over_geometric", lattice / geometric_volume).num("mass_over_rho_dx3", pm / (s.rho * dx * dx * dx));
-    sm.object("time_step").num("e", e).num("pr", pr).num("wave_speed", c).num("cslh", p.real("cslh")).num("sph", p.real("cslh") * dx / c);
+    sm.object("time_step").num("modulus", e).num("poisson", pr).num("wave_speed", c).num("cslh", p.real("cslh")).num("sph", p.real("cslh") * dx / c);
   }
 
   // --- what the deck weighs, as the whole body it stands for

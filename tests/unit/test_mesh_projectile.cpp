@@ -277,7 +277,7 @@ TEST(MeshProjectile, BadParametersAreRefusedByName) {
       {params({{"dx", "0.5"}}), "--dx 0.5"},             // a hex model
       {params({{"shape", "file"}}), "--file"},
       {params({{"rho", "0"}}), "--rho 0"},
-      {params({{"pr", "0.5"}}), "--pr 0.5"},
+      {params({{"poisson", "0.5"}}), "--poisson 0.5"},
       {params({{"idbase", "99999000"}}), "--idbase 99999000"},
   };
   for (const auto& [p, name] : cases) {
@@ -332,6 +332,12 @@ TEST(MeshProjectile, StepAndStlBodiesMeshToTheirVolume) {
     // I_zz of the box: m (a^2 + b^2) / 12.
     EXPECT_NEAR(m.inertia(2, 2, kRho) / (kRho * 48 * (4 + 16) / 12.0), 1, 1e-9);
     EXPECT_NEAR(json_number(g.summary, "inertia.geometric.zz") / (kRho * 48 * (4 + 16) / 12.0), 1, 1e-6);
+
+    // gmsh runs on one thread: the same file gives the same mesh.
+    const auto again = projectile().generate(hex);
+    ASSERT_EQ(again.deck.nodes.size(), g.deck.nodes.size());
+    for (std::size_t i = 0; i < g.deck.nodes.size(); ++i) ASSERT_EQ(again.deck.nodes[i].x, g.deck.nodes[i].x) << i;
+    for (std::size_t i = 0; i < g.deck.hexes.size(); ++i) ASSERT_EQ(again.deck.hexes[i].nodes, g.deck.hexes[i].nodes) << i;
 
     MeshParams sph = params({{"shape", "file"}, {"sym", "full"}, {"form", "sph"}, {"dx", "0.5"}});
     sph.set("file", (dir.path() / f).string());
