@@ -79,7 +79,7 @@ RigidBodies::RigidBodies(const model::Model& m, const solver::Setup& setup, solv
       if (nd.fixed[ui])
         throw std::runtime_error("node " + std::to_string(nid) + " of rigid part " + std::to_string(part.id) +
                                  " has a *BOUNDARY_SPC or *NODE constraint: constrain the body with *MAT_RIGID "
-                                 "CMO/CON1/CON2 or *BOUNDARY_PRESCRIBED_MOTION_RIGID instead");
+                                 "CMO/CON1/CON2 or *BOUNDARY_PRESCRIBED_MOTION_RIGID instead (a projectile from crater mesh projectile: --spc no)");
       owner_body[ui] = me;
     }
     b.nodes = ns;

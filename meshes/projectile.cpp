@@ -41,6 +41,7 @@ const std::vector<ParamSpec> kParams = {
     {"modulus", ParamType::real, "210", "Young's modulus, GPa (the summary's time step only)", {}},
     {"poisson", ParamType::real, "0.3", "Poisson's ratio (the summary's time step only)", {}},
     {"cslh", ParamType::real, "1.2", "sph: smoothing length over dx (the summary's time step only)", {}},
+    {"spc", ParamType::choice, "yes", "hex with symmetry: yes writes *BOUNDARY_SPC_SET on the planes' node sets (a deformable body); no writes the sets only (a *MAT_RIGID body, which its CON1/CON2 hold)", {"yes", "no"}},
     {"idbase", ParamType::integer, "5000000", "node, element and set ids start after it (the plate's start at 1)", {}},
     {"part", ParamType::integer, "3", "part id (and its section id)", {}},
     {"mid", ParamType::integer, "3", "material id of the part stub", {}},
@@ -197,6 +198,7 @@ GeneratedMesh generate(const MeshParams& p) {
   only_for(p, "scale", file, "--shape file");
   only_for(p, "n", hex, "--form hex");
   only_for(p, "dx", !hex, "--form sph");
+  only_for(p, "spc", hex && p.text("sym") != "full", "--form hex with --sym half or quarter");
   only_for(p, "yaw", s.shape != "sphere", "shapes with an axis (a sphere has none)");
   s.yaw = p.real("yaw");
   if (!(std::fabs(s.yaw) < 90)) throw bad("yaw", p, "must lie in (-90, 90) degrees");
@@ -380,7 +382,7 @@ GeneratedMesh generate(const MeshParams& p) {
       spc.comment = std::string("symmetry: the projectile's nodes on ") + (axis == 0 ? "x" : "y") + " = 0 move in the plane";
       sm.object("counts").count(axis == 0 ? "symmetry_x_nodes" : "symmetry_y_nodes", static_cast<std::int64_t>(ns.nodes.size()));
       d.node_sets.push_back(std::move(ns));
-      d.spcs.push_back(spc);
+      if (p.text("spc") == "yes") d.spcs.push_back(spc);
     }
   } else {
     const double pm = s.rho * geometric_volume / static_cast<double>(particles.size());

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "app/command.hpp"
@@ -182,7 +183,18 @@ int run(const std::vector<std::string>& args) {
   if (threads > 0) omp_set_num_threads(threads);
   const auto t0 = std::chrono::steady_clock::now();
   solver::State state;
-  solver::ExplicitSolver solver(deck->model, state);
+  // Setting up finds what the reader cannot (a tie with no master face, a constrained node of a
+  // rigid body, ...): a deck problem, reported as one, not an internal error.
+  std::unique_ptr<solver::ExplicitSolver> solver_ptr;
+  try {
+    solver_ptr = std::make_unique<solver::ExplicitSolver>(deck->model, state);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "%s: error: %s\n%s: the deck was not run\n", path.c_str(), e.what(), path.c_str());
+    std::fprintf(log, "%s: error: %s\n", path.c_str(), e.what());
+    std::fclose(log);
+    return kExitDeckError;
+  }
+  solver::ExplicitSolver& solver = *solver_ptr;
   io::RunOutputs outputs(out, deck->model, solver, !restart.empty());
   const auto fp = solver::fingerprint(deck->model);
   const io::Visit visit = [&](io::Archive& a) {

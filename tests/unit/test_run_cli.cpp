@@ -54,5 +54,18 @@ TEST(RunCli, UsageAndDeckErrors) {
   EXPECT_NE(r.out.find("the deck was not run"), std::string::npos) << r.out;
 }
 
+// What only setting up finds (here an SPC on a rigid body's node) is a deck error, exit 1, with
+// the same closing line as the reader's errors; not an internal error.
+TEST(RunCli, ProblemsFoundInSetUpAreDeckErrors) {
+  test::TempDir dir;
+  std::string text = test::cube_deck("*BOUNDARY_SPC_NODE\n         1         0         1         1         1\n");
+  text.replace(text.find("*MAT_ELASTIC"), std::string("*MAT_ELASTIC").size(), "*MAT_RIGID");
+  const std::string deck = dir.write("rigid.k", text);
+  const auto r = test::run_crater("run '" + deck + "' -o '" + (dir.path() / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("rigid.k: error: node 1 of rigid part 1 has a *BOUNDARY_SPC or *NODE constraint"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the deck was not run"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace crater

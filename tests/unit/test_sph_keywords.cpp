@@ -468,6 +468,18 @@ TEST(BoundarySphSymmetryPlane, OnePlaneACardUntilTheNextKeyword) {
   EXPECT_EQ(p[1].loc.line, 40);
 }
 
+// Generated includes (a plate's and an SPH projectile's) both state x = 0 and y = 0: a plane
+// stated again is read once, whatever the point on it and the normal's length; the same plane
+// facing the other way is another plane.
+TEST(BoundarySphSymmetryPlane, APlaneStatedAgainIsOnePlane) {
+  auto r = read_text(sph_deck("*BOUNDARY_SPH_SYMMETRY_PLANE\n0,0,0,1,0,0\n0,0,0,0,1,0\n"
+                              "*BOUNDARY_SPH_SYMMETRY_PLANE\n0,0,0,1,0,0\n3,0,5,3,4,5\n0,0,0,-1,0,0\n0,0,1,1,0,1\n"));
+  EXPECT_EQ(r.messages, "");
+  const auto& p = r->model.sph_symmetry_planes;
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[2].head, (std::array<double, 3>{-1, 0, 0}));
+}
+
 TEST(BoundarySphSymmetryPlane, AZeroLengthNormalIsAnError) {
   auto r = read_text(sph_deck("*BOUNDARY_SPH_SYMMETRY_PLANE\n1,1,1,1,1,1\n0,0,0\n"));
   const std::string msg =
