@@ -109,7 +109,14 @@ GeneratedMesh generate_plate(const MeshParams& p) {
   const std::int64_t base = p.integer("idbase");
   const std::int64_t hex_part = p.integer("hexpart"), sph_part = p.integer("sphpart");
 
-  const HexMesh hm = mesh_far_field(L);
+  HexMesh hm;
+  try {
+    hm = mesh_far_field(L);
+  } catch (const std::string& e) {  // gmsh throws its message as text
+    throw std::runtime_error("gmsh: " + e);
+  } catch (const char* e) {
+    throw std::runtime_error(std::string("gmsh: ") + e);
+  }
   const HexStats hs = hex_stats(hm);
   if (hs.nonpositive > 0)
     throw std::runtime_error(std::to_string(hs.nonpositive) + " hexahedra have a corner with a non-positive Jacobian");

@@ -102,8 +102,13 @@ PlateLayout plate_layout(const MeshParams& p) {
   for (int k = 0; k < 3; ++k) {
     const long n = cells_in(lengths[k], dx);
     if (n < 1)
+    {
+      const double cells = std::max(1.0, std::round(lengths[k] / dx));
+      char near[40];
+      std::snprintf(near, sizeof near, "%.10g", lengths[k] / cells);
       throw std::invalid_argument("--dx " + g(dx) + ": the particle spacing must divide " + what[k] + " (" + g(lengths[k]) +
-                                  " mm gives " + g(lengths[k] / dx) + " cells)");
+                                  " mm gives " + g(lengths[k] / dx) + " cells; --dx " + near + " gives " + g(cells) + ")");
+    }
     L.core_cells[static_cast<std::size_t>(k)] = n;
   }
   // The outer layer sits half a spacing (plus its random offset) from the hex faces.

@@ -175,6 +175,14 @@ TEST(MeshPlate, PerturbedLatticeIsSeededBoundedAndStillTied) {
   EXPECT_EQ(g.summary.value("tie.bound"), g.summary.value("tie.slaves"));
 }
 
+// The thesis's 1.5 particles/mm: a spacing written to ten digits divides the 54 mm core and the
+// 50 mm thickness (81 x 81 x 75 cells), and the volumes still close to round-off.
+TEST(MeshPlate, FifteenTenthsParticlesPerMillimetre) {
+  const MeshParams p = params({{"dx", "0.6666666667"}});
+  const auto L = meshes::plate_layout(p);
+  EXPECT_EQ(L.core_cells[0] * L.core_cells[1] * L.core_cells[2], 492075);
+}
+
 TEST(MeshPlate, BadParametersNameTheParameter) {
   auto message = [](std::initializer_list<std::pair<const char*, const char*>> set) -> std::string {
     try {
@@ -260,7 +268,7 @@ TEST(MeshPlate, CommandLine) {
   EXPECT_EQ(name.out, meshes::cache_file_name(plate(), params({{"dx", "2"}})) + "\n");
   const auto bad = test::run_crater("mesh plate --dx 0.7 --out " + dir.path().string());
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.out.find("--dx 0.7: the particle spacing must divide the core's side in the model (54 mm gives 77.1429 cells)"),
+  EXPECT_NE(bad.out.find("--dx 0.7: the particle spacing must divide the core's side in the model (54 mm gives 77.1429 cells; --dx 0.7012987013 gives 77)"),
             std::string::npos) << bad.out;
   const auto unknown = test::run_crater("mesh plate --thickness 40");
   EXPECT_EQ(unknown.exit_code, 2);
