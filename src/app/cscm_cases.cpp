@@ -8,8 +8,6 @@
 // arc length to about 2000 rows.
 #include "app/cscm_cases.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/python_plot.hpp"
 #include "materials/cscm/cscm_generate.hpp"
 #include "materials/cscm/cscm_model.hpp"
 #include "materials/point_driver.hpp"
@@ -146,57 +145,13 @@ PointRun thinned(const Case& c, const PointRun& run, std::size_t peak_at, int ro
   return out;
 }
 
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
-}
-
-// scripts/plot-cscm-cases: beside the program (build/crater -> scripts/), or in the source
-// tree this file was compiled from.
-std::string plot_script() {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> candidates;
-  std::error_code ec;
-  const auto exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) candidates.push_back(exe.parent_path().parent_path() / "scripts" / "plot-cscm-cases");
-  const fs::path here(__FILE__);  // .../src/app/cscm_cases.cpp
-  if (here.is_absolute()) candidates.push_back(here.parent_path().parent_path().parent_path() / "scripts" / "plot-cscm-cases");
-  for (const auto& p : candidates)
-    if (fs::is_regular_file(p, ec)) return p.string();
-  return "";
-}
-
-// Draws the figure; "" when written, else why not.
+// Draws the figure with scripts/plot-cscm-cases; "" when written, else why not.
 std::string plot(const std::vector<CscmCaseResult>& cases, const std::string& png, int units) {
-  const char* env = std::getenv("CRATER_PYTHON");
-  const std::string python = env && *env ? env : "/usr/bin/python3";
-  if (access(python.c_str(), X_OK) != 0) return "no Python at " + python + (env && *env ? " (CRATER_PYTHON)" : "");
-  const std::string script = plot_script();
-  if (script.empty()) return "scripts/plot-cscm-cases not found";
-  std::error_code ec;
-  std::filesystem::remove(png, ec);
   const auto& sys = cscm::unit_system(units);
-  std::string cmd = quoted(python) + " " + quoted(script) + " --out " + quoted(png) + " --stress-unit " +
-                    quoted(sys.stress) + " --length-unit " + quoted(sys.length);
+  std::vector<std::string> args = {"--out", png, "--stress-unit", sys.stress, "--length-unit", sys.length};
   for (const auto& c : cases)
-    if (!c.csv.empty()) cmd += " " + quoted(c.csv);
-  cmd += " 2>&1";
-  std::fflush(stdout);
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return "cannot start " + python;
-  std::string out;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  const int status = pclose(pipe);
-  if (status == 0 && std::filesystem::is_regular_file(png, ec)) return "";
-  // The script's last line says why (e.g. matplotlib missing).
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  const auto nl = out.rfind('\n');
-  std::string why = nl == std::string::npos ? out : out.substr(nl + 1);
-  if (why.empty()) why = python + " " + script + " failed (status " + std::to_string(status) + ")";
-  return why;
+    if (!c.csv.empty()) args.push_back(c.csv);
+  return run_python_plot("plot-cscm-cases", args, png);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 // card's units), quasi-static (1e-5 /ms), with damage. Each writes DIR/cscm_<fpc>_<case>.csv
 // (materials::to_csv with the model's history names) and prints its peak, the strain there and
 // the final damage; then scripts/plot-cscm-cases draws them all into DIR/cscm_<fpc>.png with
-// /usr/bin/python3 (CRATER_PYTHON overrides it). A plot that cannot be drawn is reported
+// /usr/bin/python3 (CRATER_PYTHON overrides it; app/python_plot.hpp). A plot that cannot be drawn is reported
 // ("plot not written: ...") and is not an error: the CSV files are the result.
 #include <string>
 #include <vector>
