@@ -12,7 +12,9 @@
 #include <memory>
 #include <string>
 
+#include "analysis/shot_tracker.hpp"
 #include "app/command.hpp"
+#include "deck/fortran_number.hpp"
 #include "deck/reader.hpp"
 #include "io/particle_stats.hpp"
 #include "io/restart.hpp"
@@ -121,11 +123,26 @@ void write_particles_json(std::FILE* js, const solver::Particles& p, const solve
                st.neighbours_min, st.neighbours_mean, st.neighbours_max, solver.sph().rebuilds());
 }
 
+// Progress and outputs first, then the shot's measurement, which may say the run is over.
+struct ShotObserver : solver::StepObserver {
+  ShotObserver(solver::StepObserver& inner, analysis::ShotTracker& t) : inner_(inner), tracker_(t) {}
+  void on_step(const solver::State& s) override {
+    inner_.on_step(s);
+    over = tracker_.on_step(s);
+  }
+  std::string over;
+
+ private:
+  solver::StepObserver& inner_;
+  analysis::ShotTracker& tracker_;
+};
+
 int run(const std::vector<std::string>& args) {
   deck::Overrides overrides;
   std::string path, out, restart;
   int threads = 0;
   bool quiet = false;
+  analysis::ShotOptions shot;
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string err;
     const auto& a = args[i];
@@ -150,6 +167,29 @@ int run(const std::vector<std::string>& args) {
       }
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--no-shot-end") {
+      shot.end_when_over = false;
+    } else if ((a == "--projectile" || a == "--stop-window") && i + 1 < args.size()) {
+      const std::string v = args[++i];
+      if (a == "--stop-window") {
+        const auto w = deck::parse_fortran_real(deck::trim(v));
+        if (!w || !(*w > 0)) {
+          std::fprintf(stderr, "crater run: --stop-window %s: needs a time > 0 (deck units)\n", v.c_str());
+          return kExitUsage;
+        }
+        shot.stop_window = *w;
+      } else {
+        for (std::size_t b = 0; b <= v.size();) {
+          const std::size_t e = std::min(v.find(',', b), v.size());
+          const auto id = deck::parse_integer(deck::trim(v.substr(b, e - b)));
+          if (!id) {
+            std::fprintf(stderr, "crater run: --projectile %s: needs part ids, e.g. 3 or 3,4\n", v.c_str());
+            return kExitUsage;
+          }
+          shot.projectile_parts.push_back(*id);
+          b = e + 1;
+        }
+      }
     } else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "crater run: unknown option '%s'\n", a.c_str());
       return kExitUsage;
@@ -161,12 +201,17 @@ int run(const std::vector<std::string>& args) {
     }
   }
   if (path.empty()) {
-    std::fprintf(stderr, "usage: crater run DECK [-o DIR] [--restart FILE] [--set NAME=VALUE]... [--threads N] [--quiet]\n");
+    std::fprintf(stderr, "usage: crater run DECK [-o DIR] [--restart FILE] [--set NAME=VALUE]... [--threads N] [--quiet] [--projectile PART,...] [--stop-window T] [--no-shot-end]\n");
     return kExitUsage;
   }
   // A restart continues in the folder it was written in, unless told otherwise.
   if (out.empty()) out = restart.empty() ? "crater-run" : std::filesystem::path(restart).parent_path().string();
   if (out.empty()) out = ".";
+  // From here on a SIGINT or SIGTERM stops the run cleanly, even one that arrives while the deck
+  // is read or the model set up (the loop then stops before its first step, with a restart).
+  g_signals = 0;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   auto deck = deck::read_deck(path, overrides);
   std::fputs(deck->diag.format_all().c_str(), stderr);
   if (!deck->ok()) {
@@ -195,6 +240,14 @@ int run(const std::vector<std::string>& args) {
     return kExitDeckError;
   }
   solver::ExplicitSolver& solver = *solver_ptr;
+  std::unique_ptr<analysis::ShotTracker> tracker;
+  try {
+    tracker = std::make_unique<analysis::ShotTracker>(deck->model, solver, state, shot);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "crater run: %s\n", e.what());
+    std::fclose(log);
+    return kExitUsage;
+  }
   io::RunOutputs outputs(out, deck->model, solver, !restart.empty());
   const auto fp = solver::fingerprint(deck->model);
   const io::Visit visit = [&](io::Archive& a) {
@@ -210,6 +263,7 @@ int run(const std::vector<std::string>& args) {
     a.doubles("solver/contacts", contacts);
     solver.restore_contacts(contacts);
     outputs.visit(a);
+    tracker->visit(a);
   };
   const std::string restart_out = out + "/restart.h5";
   auto save = [&] { io::write_restart(restart_out, fp, visit); };
@@ -227,12 +281,14 @@ int run(const std::vector<std::string>& args) {
                restart.empty() ? "" : (", continued from " + restart).c_str());
   for (const auto& l : solver.contact_log()) std::fprintf(log, "%s\n", l.c_str());
   const std::size_t contact_lines_at_start = solver.contact_log().size();
-  g_signals = 0;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   const std::string stop_file = out + "/crater.stop";
   solver.stop_requested = [&] { return g_signals > 0 || std::filesystem::exists(stop_file); };
-  const auto term = solver.run(progress, !restart.empty());
+  tracker->open_tracers(out, !restart.empty());
+  if (!tracker->active()) std::fprintf(log, "shot: not measured: %s\n", tracker->why_inactive().c_str());
+  ShotObserver observer(progress, *tracker);
+  solver.end_requested = [&] { return observer.over; };
+  const auto term = solver.run(observer, !restart.empty());
+  tracker->finish(state);
   // The restart goes first, so that extending a finished run continues the outputs as an
   // uninterrupted longer run would; a stopped run writes no extra final rows.
   if (term.normal) save();
@@ -302,6 +358,7 @@ int run(const std::vector<std::string>& args) {
                  state.time, state.cycle, wall, peak_mb, omp_get_max_threads(), e.ratio(), state.ratio_min, state.ratio_max,
                  e.eroded_mass);
     if (state.particles.n > 0) write_particles_json(js, state.particles, solver);
+    std::fprintf(js, ",\n  %s", tracker->json().c_str());
     std::fprintf(js, "\n}\n");
     std::fclose(js);
   }
@@ -315,6 +372,6 @@ int run(const std::vector<std::string>& args) {
 }  // namespace
 
 CRATER_COMMAND("run", "run a deck in explicit time; outputs (CSV, result.json, crater.log) go to one folder",
-               "run DECK [-o DIR] [--restart FILE] [--set NAME=VALUE]... [--threads N] [--quiet]", run)
+               "run DECK [-o DIR] [--restart FILE] [--set NAME=VALUE]... [--threads N] [--quiet] [--projectile PART,...] [--stop-window T] [--no-shot-end]", run)
 
 }  // namespace crater::app

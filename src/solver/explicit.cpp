@@ -523,6 +523,10 @@ Termination ExplicitSolver::run(StepObserver& obs, bool resume) {
       break;
     }
     if (s.time >= tc.endtim) break;
+    if (std::string why = end_requested(); !why.empty()) {
+      term.reason = why;
+      break;
+    }
     if (tc.endcyc > 0 && s.cycle >= tc.endcyc) {
       term.reason = "end cycle";
       break;

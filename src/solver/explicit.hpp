@@ -63,6 +63,9 @@ class ExplicitSolver {
   // averaged (at t = 0, the initial velocity). Valid in StepObserver::on_step.
   std::array<double, 3> velocity_at_step(std::size_t node) const;
   std::function<bool()> stop_requested = [] { return false; };
+  // Asked after every step: a non-empty answer ends the run normally with that reason (the
+  // shot measurement's "projectile stopped", "perforated", ...).
+  std::function<std::string()> end_requested = [] { return std::string(); };
   // What the solver itself carries across a restart (the last reactions, for the work).
   std::vector<double>& restart_vectors() { return reaction_; }
   // Its counters, for the report after a restart: particle deactivations by reason and
