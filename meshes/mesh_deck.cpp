@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "deck/number_text.hpp"
 
 namespace crater::meshes {
@@ -84,7 +86,8 @@ void write_include(const MeshDeck& deck, const std::string& path) {
   const fs::path target(path);
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  const fs::path tmp = target.string() + ".part";
+  // A name of its own per process: two runs of a sweep may make the same cached mesh at once.
+  const fs::path tmp = target.string() + ".part" + std::to_string(getpid());
   {
     std::ofstream o(tmp, std::ios::binary);
     if (!o) throw std::runtime_error("cannot write '" + tmp.string() + "'");

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 namespace crater::meshes {
 namespace {
 
@@ -70,10 +72,14 @@ std::string SummaryJson::dump(int indent) const {
 }
 
 void SummaryJson::write(const std::string& path) const {
-  std::ofstream o(path, std::ios::binary);
-  if (!o) throw std::runtime_error("cannot write '" + path + "'");
-  o << dump() << "\n";
-  if (!o.flush()) throw std::runtime_error("cannot write '" + path + "'");
+  const std::string tmp = path + ".part" + std::to_string(getpid());
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    if (!o) throw std::runtime_error("cannot write '" + path + "'");
+    o << dump() << "\n";
+    if (!o.flush()) throw std::runtime_error("cannot write '" + path + "'");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write '" + path + "'");
 }
 
 }  // namespace crater::meshes
