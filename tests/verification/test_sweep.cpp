@@ -38,8 +38,19 @@ TEST(SweepRuns, AGridCollectsItsRunsAndResumesOnlyWhatIsMissing) {
   const auto deck = copy_deck(dir);
   const auto out = dir.path() / "grid";
   const std::string cmd = "sweep " + deck.string() + " --param VEL=50:110:30 --jobs 2 -o " + out.string();
+  // The 80 m/s run is stopped as it starts (its folder holds crater.stop): it leaves a restart.
+  fs::create_directories(out / "VEL_80");
+  std::ofstream(out / "VEL_80" / "crater.stop") << "";
   auto r = test::run_crater(cmd);
   ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(slurp(out / "sweep.csv").find("\n80,nan,nan,0,nan,nan,nan,nan,nan,0,nan,nan,nan,stopped,"), std::string::npos)
+      << slurp(out / "sweep.csv");
+  EXPECT_TRUE(fs::exists(out / "VEL_80" / "restart.h5"));
+  // Again: the stopped run continues from its restart; the others are kept.
+  r = test::run_crater(cmd);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(count(r.out, "continuing VEL = 80"), 1u) << r.out;
+  EXPECT_EQ(count(r.out, "running VEL"), 0u) << r.out;
   const std::string csv = slurp(out / "sweep.csv");
   EXPECT_NE(csv.find("value,depth,residual_velocity,perforated,crater_radius,crater_depth,scab_radius,scab_depth,"
                      "ejected_mass,fragments,energy_ratio,wall_time_s,peak_memory_mb,termination,run"),
@@ -50,7 +61,6 @@ TEST(SweepRuns, AGridCollectsItsRunsAndResumesOnlyWhatIsMissing) {
   EXPECT_NE(csv.find(",1,"), std::string::npos) << csv;  // a perforation
   EXPECT_NE(csv.find(",perforated,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",end time,"), std::string::npos) << csv;  // 50 m/s: still in the block
-  EXPECT_EQ(count(r.out, "running VEL"), 3u) << r.out;
   // Again: nothing to run. Then with one run's result gone: only that one runs again.
   r = test::run_crater(cmd);
   EXPECT_EQ(r.exit_code, 0) << r.out;
