@@ -91,4 +91,13 @@ FragmentResult find_fragments(const std::vector<std::array<double, 3>>& x, const
   return out;
 }
 
+bool plug_through(const FragmentResult& r, const std::array<double, 3>& dir, double front, double thickness,
+                  double projectile_mass) {
+  for (const auto& f : r.fragments) {
+    const double depth = f.centre[0] * dir[0] + f.centre[1] * dir[1] + f.centre[2] * dir[2] - front;
+    if (depth > thickness && f.mass >= 0.5 * projectile_mass) return true;
+  }
+  return false;
+}
+
 }  // namespace crater::analysis

@@ -29,4 +29,10 @@ struct FragmentResult {
 FragmentResult find_fragments(const std::vector<std::array<double, 3>>& x, const std::vector<double>& mass,
                               const std::vector<double>& volume, const std::vector<std::uint8_t>& anchored, double link);
 
+// A plug: a fragment at least half the projectile's mass whose centre is beyond the rear face
+// (its depth along the unit flight direction `dir`, from the impact face at x.dir = front, is
+// more than the thickness). The shot then counts as perforated even if the projectile is not.
+bool plug_through(const FragmentResult& r, const std::array<double, 3>& dir, double front, double thickness,
+                  double projectile_mass);
+
 }  // namespace crater::analysis

@@ -253,9 +253,7 @@ void ShotTracker::finish(const solver::State& s) {
     if (!is_projectile_part_[static_cast<std::size_t>(s.hexes.part[e])] && s.hexes.eroded[e]) ejected += s.hexes.mass[e];
   ejected_mass_ = ejected;
   craters_ = measure_craters(points, thickness_, radius_);
-  // A plug: a fragment behind the rear face at least half the projectile's mass.
-  for (const auto& f : fragments_.fragments)
-    if (dot(f.centre, dir_) - front_ > thickness_ && f.mass >= 0.5 * projectile_mass_) plug_ = true;
+  plug_ = plug_through(fragments_, dir_, front_, thickness_, projectile_mass_);
 }
 
 std::string ShotTracker::json() const {

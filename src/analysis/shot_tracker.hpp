@@ -53,7 +53,6 @@ class ShotTracker {
 
  private:
   ShotSample sample(const solver::State& s, std::array<double, 3>& nose, std::array<double, 3>& v) const;
-  bool plug_through(const solver::State& s) const;
 
   const model::Model& m_;
   const solver::ExplicitSolver& solver_;

@@ -119,6 +119,20 @@ TEST(Fragments, GroupsSeparatedByMoreThanTheLinkAreFragments) {
   EXPECT_EQ(free.fragments.size(), 2u);
 }
 
+// A plate 10 mm thick (impact face z = 0, flight along -z): a 3 g plug 2 mm behind the rear
+// face perforates for a 4 g projectile; a 1 g flake there, or the 3 g plug still inside, does not.
+TEST(Fragments, APlugBeyondTheRearFacePerforates) {
+  FragmentResult r;
+  Fragment plug;
+  plug.mass = 3, plug.centre = {0, 0, -12};
+  r.fragments = {plug};
+  const std::array<double, 3> down{0, 0, -1};
+  EXPECT_TRUE(plug_through(r, down, 0, 10, 4));
+  EXPECT_FALSE(plug_through(r, down, 0, 10, 8));  // less than half the projectile's mass
+  r.fragments[0].centre = {0, 0, -9};
+  EXPECT_FALSE(plug_through(r, down, 0, 10, 4));
+}
+
 TEST(Craters, RadiiAndDepthsOfWhatIsGone) {
   std::vector<TargetPoint> p = {
       {1, 2, 1, true},    // front, inside the 4 mm channel: radius only
