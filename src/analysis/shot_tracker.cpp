@@ -73,12 +73,15 @@ ShotTracker::ShotTracker(const model::Model& m, const solver::ExplicitSolver& so
     why_inactive_ = "every part is the projectile: there is no target";
     return;
   }
-  if (!(p > 0)) {
-    why_inactive_ = "the projectile does not move at t = 0: no line of flight";
+  if (!(p > 0) && !o.direction) {
+    why_inactive_ = "the projectile does not move at t = 0: no line of flight (give --direction)";
     return;
   }
+  std::array<double, 3> along = o.direction ? *o.direction : momentum;
+  const double len = std::sqrt(dot(along, along));
+  if (!(len > 0)) throw std::runtime_error("--direction: the line of flight has zero length");
   for (std::size_t a = 0; a < 3; ++a) {
-    dir_[a] = momentum[a] / p, axis_point_[a] = centre[a] / mass;
+    dir_[a] = along[a] / len, axis_point_[a] = centre[a] / mass;
     if (std::fabs(dir_[a]) < 1e-12) dir_[a] = 0;
   }
   // A symmetry plane along the line of flight holds the axis: a half or quarter projectile's
@@ -91,7 +94,7 @@ ShotTracker::ShotTracker(const model::Model& m, const solver::ExplicitSolver& so
     const double off = dot({axis_point_[0] - sp.tail[0], axis_point_[1] - sp.tail[1], axis_point_[2] - sp.tail[2]}, nrm);
     for (std::size_t a = 0; a < 3; ++a) axis_point_[a] -= off * nrm[a];
   }
-  impact_speed_ = p / mass;
+  impact_speed_ = dot(momentum, dir_) / mass;
   projectile_mass_ = mass;
   double front = std::numeric_limits<double>::infinity(), rear = -front, lo = front, hi = -front;
   for (std::size_t i = 0; i < nd.n; ++i) {
@@ -108,8 +111,8 @@ ShotTracker::ShotTracker(const model::Model& m, const solver::ExplicitSolver& so
       target_mass_ += nd.mass[i];
     }
   }
-  front_ = front;
-  thickness_ = rear - front;
+  front_ = o.impact_face ? *o.impact_face : front;
+  thickness_ = rear - front_;
   length_ = hi - lo;
   ShotCriteria c;
   c.impact_speed = impact_speed_, c.thickness = thickness_, c.length = length_;

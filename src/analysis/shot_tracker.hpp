@@ -9,6 +9,7 @@
 // (a quarter model's are a quarter of the plate's).
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ namespace crater::analysis {
 
 struct ShotOptions {
   std::vector<long long> projectile_parts;  // deck part ids; empty: the parts moving at t = 0
+  std::optional<std::array<double, 3>> direction;  // line of flight; none: the mean initial velocity
+  std::optional<double> impact_face;  // x.direction of the impact face; none: the target's first plane
   double stop_fraction = 0.01, stop_window = 0.005;
   bool end_when_over = true;  // end the run when the shot is over
   double tracer_interval = 0;  // 0: *DATABASE_GLSTAT's interval, else ENDTIM / 1000

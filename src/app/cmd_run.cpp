@@ -169,9 +169,31 @@ int run(const std::vector<std::string>& args) {
       quiet = true;
     } else if (a == "--no-shot-end") {
       shot.end_when_over = false;
-    } else if ((a == "--projectile" || a == "--stop-window") && i + 1 < args.size()) {
+    } else if ((a == "--projectile" || a == "--stop-window" || a == "--direction" || a == "--impact-face") &&
+               i + 1 < args.size()) {
       const std::string v = args[++i];
-      if (a == "--stop-window") {
+      if (a == "--direction") {
+        std::array<double, 3> d{};
+        std::size_t b = 0;
+        for (std::size_t k = 0; k < 3; ++k) {
+          const std::size_t e = std::min(v.find(',', b), v.size());
+          const auto x = b <= v.size() ? deck::parse_fortran_real(deck::trim(v.substr(b, e - b))) : std::nullopt;
+          if (!x || (k < 2 && e == v.size()) || (k == 2 && e != v.size())) {
+            std::fprintf(stderr, "crater run: --direction %s: needs X,Y,Z\n", v.c_str());
+            return kExitUsage;
+          }
+          d[k] = *x;
+          b = e + 1;
+        }
+        shot.direction = d;
+      } else if (a == "--impact-face") {
+        const auto x = deck::parse_fortran_real(deck::trim(v));
+        if (!x) {
+          std::fprintf(stderr, "crater run: --impact-face %s: needs a number (the face's position along the line of flight)\n", v.c_str());
+          return kExitUsage;
+        }
+        shot.impact_face = *x;
+      } else if (a == "--stop-window") {
         const auto w = deck::parse_fortran_real(deck::trim(v));
         if (!w || !(*w > 0)) {
           std::fprintf(stderr, "crater run: --stop-window %s: needs a time > 0 (deck units)\n", v.c_str());
@@ -201,7 +223,7 @@ int run(const std::vector<std::string>& args) {
     }
   }
   if (path.empty()) {
-    std::fprintf(stderr, "usage: crater run DECK [-o DIR] [--restart FILE] [--set NAME=VALUE]... [--threads N] [--quiet] [--projectile PART,...] [--stop-window T] [--no-shot-end]\n");
+    std::fprintf(stderr, "usage: crater run DECK [-o DIR] [--restart FILE] [--set NAME=VALUE]... [--threads N] [--quiet] [--projectile PART,...] [--direction X,Y,Z] [--impact-face S] [--stop-window T] [--no-shot-end]\n");
     return kExitUsage;
   }
   // A restart continues in the folder it was written in, unless told otherwise.
@@ -372,6 +394,6 @@ int run(const std::vector<std::string>& args) {
 }  // namespace
 
 CRATER_COMMAND("run", "run a deck in explicit time; outputs (CSV, result.json, crater.log) go to one folder",
-               "run DECK [-o DIR] [--restart FILE] [--set NAME=VALUE]... [--threads N] [--quiet] [--projectile PART,...] [--stop-window T] [--no-shot-end]", run)
+               "run DECK [-o DIR] [--restart FILE] [--set NAME=VALUE]... [--threads N] [--quiet] [--projectile PART,...] [--direction X,Y,Z] [--impact-face S] [--stop-window T] [--no-shot-end]", run)
 
 }  // namespace crater::app

@@ -128,6 +128,18 @@ TEST(SweepRuns, ATinyRunIsMeasured) {
   EXPECT_GT(tail, 2.0 + 4.0);
   EXPECT_GT(v, 0);
   EXPECT_LT(v, 110);
+  // The line of flight and the impact face given: any length of direction, the face at
+  // x.d = 1.5 (z = -1.5) leaves 1 mm to the rear face.
+  const auto given = dir.path() / "given";
+  const auto g = test::run_crater("run " + deck.string() + " --quiet --set VEL=110 --direction 0,0,-2 --impact-face 1.5 -o " +
+                                  given.string());
+  ASSERT_EQ(g.exit_code, 0) << g.out;
+  const std::string gres = slurp(given / "result.json");
+  EXPECT_NE(gres.find("\"direction\": [0, 0, -1]"), std::string::npos) << gres;
+  EXPECT_NE(gres.find("\"target_thickness\": 1,"), std::string::npos) << gres;
+  EXPECT_EQ(test::run_crater("run " + deck.string() + " --direction 0,0").exit_code, 2);
+  EXPECT_EQ(test::run_crater("run " + deck.string() + " --impact-face top").exit_code, 2);
+  EXPECT_EQ(test::run_crater("run " + deck.string() + " --projectile 9 -o " + (dir.path() / "p9").string()).exit_code, 2);
 }
 
 TEST(SweepRuns, BadCommandLinesAndDecks) {
