@@ -77,11 +77,11 @@ ShotTracker::ShotTracker(const model::Model& m, const solver::ExplicitSolver& so
     why_inactive_ = "the projectile does not move at t = 0: no line of flight (give --direction)";
     return;
   }
-  std::array<double, 3> along = o.direction ? *o.direction : momentum;
-  const double len = std::sqrt(dot(along, along));
-  if (!(len > 0)) throw std::runtime_error("--direction: the line of flight has zero length");
+  const std::array<double, 3> flight = o.direction ? *o.direction : momentum;
+  const double flight_length = std::sqrt(dot(flight, flight));
+  if (!(flight_length > 0)) throw std::runtime_error("--direction: the line of flight has zero length");
   for (std::size_t a = 0; a < 3; ++a) {
-    dir_[a] = along[a] / len, axis_point_[a] = centre[a] / mass;
+    dir_[a] = flight[a] / flight_length, axis_point_[a] = centre[a] / mass;
     if (std::fabs(dir_[a]) < 1e-12) dir_[a] = 0;
   }
   // A symmetry plane along the line of flight holds the axis: a half or quarter projectile's
