@@ -112,10 +112,15 @@ bool provide_cached_mesh(const std::string& path, std::string& error) {
     return true;
   }
   if (!c) return false;
-  const std::string want = cache_file_name(*c->kind, c->params);
-  if (want.substr(want.size() - 10, 8) != c->hash) {
-    error = "'" + fs::path(path).filename().string() + "': its hash does not match its parameters (this crater names them '" +
-            want + "'; a parameter's default may have changed)";
+  if (parameter_hash(*c->kind, c->params) != c->hash) {
+    std::string want;
+    try {
+      want = "this crater names them '" + cache_file_name(*c->kind, c->params) + "'";
+    } catch (const std::invalid_argument& e) {
+      want = e.what();  // a file shape: no cache name at all
+    }
+    error = "'" + fs::path(path).filename().string() + "': its hash does not match its parameters (" + want +
+            "; a parameter's default may have changed)";
     return true;
   }
   std::error_code ec;

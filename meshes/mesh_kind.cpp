@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "deck/fortran_number.hpp"
+#include "deck/number_text.hpp"
 
 namespace crater::meshes {
 namespace {
@@ -16,9 +17,7 @@ std::vector<MeshKind>& registry() {
 std::string canonical_real(const std::string& name, const std::string& v) {
   const auto x = deck::parse_fortran_real(deck::trim(v));
   if (!x) throw std::invalid_argument("--" + name + " " + v + ": not a number");
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", *x == 0 ? 0.0 : *x);
-  return b;
+  return deck::g_text(*x == 0 ? 0.0 : *x, 10);  // -0 names the same mesh as 0
 }
 
 // The value as the cache names it; throws naming the parameter when it does not parse.

@@ -26,15 +26,10 @@
 #include "meshes/lattice.hpp"
 #include "meshes/mesh_kind.hpp"
 #include "meshes/plate_layout.hpp"
+#include "deck/number_text.hpp"
 
 namespace crater::meshes {
 namespace {
-
-std::string fmt(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 
 // The far field through gmsh: a transfinite quadrangle block between each pair of breaks (the
 // core block left out), extruded through the thickness in `nz` layers of hexahedra.
@@ -127,15 +122,15 @@ GeneratedMesh generate_plate(const MeshParams& p) {
   const std::size_t nh = hm.nodes.size();
   auto hex_node_id = [&](std::size_t i) { return base + 1 + static_cast<std::int64_t>(i); };
   auto particle_id = [&](std::size_t i) { return base + 1 + static_cast<std::int64_t>(nh + i); };
-  d.header = {"plate " + fmt(L.full[0]) + " x " + fmt(L.full[1]) + " x " + fmt(L.thickness) + " mm, " + p.text("sym") +
-                  " model; SPH core " + fmt(L.core_side[0]) + " x " + fmt(L.core_side[1]) + " mm modelled, particles " + fmt(dx) +
+  d.header = {"plate " + deck::g_text(L.full[0]) + " x " + deck::g_text(L.full[1]) + " x " + deck::g_text(L.thickness) + " mm, " + p.text("sym") +
+                  " model; SPH core " + deck::g_text(L.core_side[0]) + " x " + deck::g_text(L.core_side[1]) + " mm modelled, particles " + deck::g_text(dx) +
                   " mm",
               "sets: " + std::to_string(base + 1) + " tie slaves (SPH, outer layer), segment set " + std::to_string(base + 1) +
                   " tie master (hex faces on the core boundary), " + std::to_string(base + 2) + " x = 0 and " +
                   std::to_string(base + 3) + " y = 0 hex nodes, " + std::to_string(base + 4) + " support",
               "tie: *CONTACT_TIED_NODES_TO_SURFACE_CONSTRAINED_OFFSET SSID " + std::to_string(base + 1) + " MSID " +
-                  std::to_string(base + 1) + " SSTYP 4 MSTYP 0, SST " + fmt(-L.tie_search) + " (search distance " +
-                  fmt(L.tie_search) + " mm)"};
+                  std::to_string(base + 1) + " SSTYP 4 MSTYP 0, SST " + deck::g_text(-L.tie_search) + " (search distance " +
+                  deck::g_text(L.tie_search) + " mm)"};
   d.parts.push_back({hex_part, hex_part, p.integer("mid"), p.integer("eos"), p.integer("hexhg"), "plate far field (hexahedra)"});
   d.parts.push_back({sph_part, sph_part, p.integer("mid"), p.integer("eos"), p.integer("sphhg"), "plate core (SPH)"});
   for (std::size_t i = 0; i < nh; ++i) d.nodes.push_back({hex_node_id(i), hm.nodes[i]});
@@ -191,8 +186,8 @@ GeneratedMesh generate_plate(const MeshParams& p) {
   double largest_offset = 0;
   for (std::size_t i = 0; i < bindings.size(); ++i) {
     if (!bindings[i].bound())
-      throw std::runtime_error("tie slave " + std::to_string(slaves.nodes[i]) + " at (" + fmt(sx[i]) + ", " + fmt(sy[i]) + ", " +
-                               fmt(sz[i]) + ") binds to no hex face within " + fmt(L.tie_search) + " mm");
+      throw std::runtime_error("tie slave " + std::to_string(slaves.nodes[i]) + " at (" + deck::g_text(sx[i]) + ", " + deck::g_text(sy[i]) + ", " +
+                               deck::g_text(sz[i]) + ") binds to no hex face within " + deck::g_text(L.tie_search) + " mm");
     ++bound;
     largest_offset = std::max(largest_offset, bindings[i].distance);
   }

@@ -6,15 +6,10 @@
 #include <string>
 
 #include "meshes/lattice.hpp"
+#include "deck/number_text.hpp"
 
 namespace crater::meshes {
 namespace {
-
-std::string g(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 
 // Breaks and intervals of one axis: the plate's half-width w, the core's half-width c.
 PlateAxis axis(double w, double c, bool symmetric, double h, double ratio, double& first) {
@@ -70,14 +65,14 @@ PlateLayout plate_layout(const MeshParams& p) {
     if (!(v > 0)) throw std::invalid_argument("--size " + p.text("size") + ": every dimension must be > 0");
   const double core = p.is_auto("core") ? (sym == "quarter" ? 108.0 : 100.0) : p.real("core");
   const double dx = p.real("dx"), h = p.real("hex"), ratio = p.real("ratio"), perturb = p.real("perturb");
-  if (!(core > 0)) throw std::invalid_argument("--core " + g(core) + ": must be > 0");
+  if (!(core > 0)) throw std::invalid_argument("--core " + deck::g_text(core) + ": must be > 0");
   if (core >= size[0] || core >= size[1])
-    throw std::invalid_argument("--core " + g(core) + ": the SPH core must be smaller than the plate (" + g(size[0]) + " x " +
-                                g(size[1]) + ") to leave hexahedra around it");
-  if (!(dx > 0)) throw std::invalid_argument("--dx " + g(dx) + ": must be > 0");
-  if (!(h > 0)) throw std::invalid_argument("--hex " + g(h) + ": must be > 0");
-  if (!(ratio >= 1) || ratio > 2) throw std::invalid_argument("--ratio " + g(ratio) + ": must be in [1, 2]");
-  if (!(perturb >= 0 && perturb < 0.5)) throw std::invalid_argument("--perturb " + g(perturb) + ": must be in [0, 0.5)");
+    throw std::invalid_argument("--core " + deck::g_text(core) + ": the SPH core must be smaller than the plate (" + deck::g_text(size[0]) + " x " +
+                                deck::g_text(size[1]) + ") to leave hexahedra around it");
+  if (!(dx > 0)) throw std::invalid_argument("--dx " + deck::g_text(dx) + ": must be > 0");
+  if (!(h > 0)) throw std::invalid_argument("--hex " + deck::g_text(h) + ": must be > 0");
+  if (!(ratio >= 1) || ratio > 2) throw std::invalid_argument("--ratio " + deck::g_text(ratio) + ": must be in [1, 2]");
+  if (!(perturb >= 0 && perturb < 0.5)) throw std::invalid_argument("--perturb " + deck::g_text(perturb) + ": must be in [0, 0.5)");
   if (!(p.real("rho") > 0)) throw std::invalid_argument("--rho: must be > 0");
   if (!(p.real("modulus") > 0)) throw std::invalid_argument("--modulus: must be > 0");
   if (!(p.real("poisson") > -1 && p.real("poisson") < 0.5)) throw std::invalid_argument("--poisson: must be in (-1, 0.5)");
@@ -104,10 +99,8 @@ PlateLayout plate_layout(const MeshParams& p) {
     if (n < 1)
     {
       const double cells = std::max(1.0, std::round(lengths[k] / dx));
-      char near[40];
-      std::snprintf(near, sizeof near, "%.10g", lengths[k] / cells);
-      throw std::invalid_argument("--dx " + g(dx) + ": the particle spacing must divide " + what[k] + " (" + g(lengths[k]) +
-                                  " mm gives " + g(lengths[k] / dx) + " cells; --dx " + near + " gives " + g(cells) + ")");
+      throw std::invalid_argument("--dx " + deck::g_text(dx) + ": the particle spacing must divide " + what[k] + " (" + deck::g_text(lengths[k]) +
+                                  " mm gives " + deck::g_text(lengths[k] / dx) + " cells; --dx " + deck::g_text(lengths[k] / cells, 10) + " gives " + deck::g_text(cells) + ")");
     }
     L.core_cells[static_cast<std::size_t>(k)] = n;
   }

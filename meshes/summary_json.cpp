@@ -1,4 +1,5 @@
 #include "meshes/summary_json.hpp"
+#include "deck/number_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -35,9 +36,7 @@ SummaryJson& SummaryJson::put(const std::string& key, std::string json) {
 
 SummaryJson& SummaryJson::num(const std::string& key, double v) {
   if (!std::isfinite(v)) return put(key, "null");
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return put(key, b);
+  return put(key, deck::g_text(v, 10));
 }
 SummaryJson& SummaryJson::count(const std::string& key, std::int64_t v) { return put(key, std::to_string(v)); }
 SummaryJson& SummaryJson::text(const std::string& key, const std::string& v) { return put(key, quoted(v)); }

@@ -1,5 +1,6 @@
 // A velocity sweep against an experiment table (compare.hpp).
 #include "analysis/compare.hpp"
+#include "deck/number_text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -10,25 +11,13 @@
 namespace crater::analysis {
 namespace {
 
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-std::string opt(const std::optional<double>& v) { return v ? num(*v) : std::string(); }
+std::string opt(const std::optional<double>& v) { return v ? deck::g_text(*v, 10) : std::string(); }
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
-}
-
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
 }
 
 }  // namespace
@@ -134,7 +123,7 @@ Comparison compare(const SweepTable& sweep, const ExperimentTable& ex, DepthFit 
   std::vector<double> sv, sd;
   for (const auto& [v, s] : stops) sv.push_back(v), sd.push_back(s.first / s.second);
   for (const auto& f : sweep.failed)
-    c.notes.push_back("swept run at " + fmt(f.velocity) + " m/s (line " + std::to_string(f.line) + (f.run.empty() ? "" : ", " + f.run) +
+    c.notes.push_back("swept run at " + deck::g_text(f.velocity, 4) + " m/s (line " + std::to_string(f.line) + (f.run.empty() ? "" : ", " + f.run) +
                       ") has no depth" + (f.termination.empty() ? "" : " (" + f.termination + ")") + ": left out");
 
   // Ballistic limit.
@@ -158,13 +147,13 @@ Comparison compare(const SweepTable& sweep, const ExperimentTable& ex, DepthFit 
     c.experiment_limit_from = c.experiment_limit ? "the lowest perforating shot (line " + std::to_string(bl.experiment_line) + ")"
                                                  : "no shot perforated";
     if (highest_exp_stop && c.experiment_limit && *highest_exp_stop > *c.experiment_limit)
-      c.notes.push_back("the experiment has a stop at " + fmt(*highest_exp_stop) +
-                        " m/s above its lowest perforation (" + fmt(*c.experiment_limit) + " m/s)");
+      c.notes.push_back("the experiment has a stop at " + deck::g_text(*highest_exp_stop, 4) +
+                        " m/s above its lowest perforation (" + deck::g_text(*c.experiment_limit, 4) + " m/s)");
   }
   bl.experiment = c.experiment_limit;
   if (c.highest_stop && c.lowest_perforation) {
     bl.simulated = 0.5 * (*c.highest_stop + *c.lowest_perforation);
-    bl.note = "simulated bracket [" + fmt(*c.highest_stop) + ", " + fmt(*c.lowest_perforation) + "] m/s, midpoint";
+    bl.note = "simulated bracket [" + deck::g_text(*c.highest_stop, 4) + ", " + deck::g_text(*c.lowest_perforation, 4) + "] m/s, midpoint";
     if (*c.highest_stop > *c.lowest_perforation)
       bl.note += "; the sweep is not monotonic (a stop above a perforation)";
     else if (c.experiment_limit)
@@ -172,9 +161,9 @@ Comparison compare(const SweepTable& sweep, const ExperimentTable& ex, DepthFit 
                  : *c.experiment_limit > *c.lowest_perforation ? "; the experiment's limit is above the bracket"
                                                                : "; the experiment's limit is inside the bracket";
   } else if (c.highest_stop) {
-    bl.note = "no swept run perforated: the simulated limit is above " + fmt(*c.highest_stop) + " m/s";
+    bl.note = "no swept run perforated: the simulated limit is above " + deck::g_text(*c.highest_stop, 4) + " m/s";
   } else if (c.lowest_perforation) {
-    bl.note = "every swept run perforated: the simulated limit is below " + fmt(*c.lowest_perforation) + " m/s";
+    bl.note = "every swept run perforated: the simulated limit is below " + deck::g_text(*c.lowest_perforation, 4) + " m/s";
   }
   c.rows.push_back(bl);
 
@@ -187,8 +176,8 @@ Comparison compare(const SweepTable& sweep, const ExperimentTable& ex, DepthFit 
   auto depth_at = [&](double v, std::string& note) -> std::optional<double> {
     const bool inside = !sv.empty() && v >= sv.front() && v <= sv.back();
     const std::string range = sv.empty() ? std::string("no swept stops")
-                                         : "swept stops [" + fmt(sv.front()) + ", " + fmt(sv.back()) + "] m/s";
-    if (c.lowest_perforation && v >= *c.lowest_perforation) note = "the simulation perforates at " + fmt(*c.lowest_perforation) + " m/s; ";
+                                         : "swept stops [" + deck::g_text(sv.front(), 4) + ", " + deck::g_text(sv.back(), 4) + "] m/s";
+    if (c.lowest_perforation && v >= *c.lowest_perforation) note = "the simulation perforates at " + deck::g_text(*c.lowest_perforation, 4) + " m/s; ";
     if (fit == DepthFit::Quadratic) {
       if (!c.quadratic) return std::nullopt;
       note += inside ? "quadratic fit" : "quadratic fit, extrapolated outside the " + range;
@@ -205,7 +194,7 @@ Comparison compare(const SweepTable& sweep, const ExperimentTable& ex, DepthFit 
       return sd[j];
     }
     const double t = (v - sv[j - 1]) / (sv[j] - sv[j - 1]);
-    note += "linear between " + fmt(sv[j - 1]) + " and " + fmt(sv[j]) + " m/s";
+    note += "linear between " + deck::g_text(sv[j - 1], 4) + " and " + deck::g_text(sv[j], 4) + " m/s";
     return sd[j - 1] + t * (sd[j] - sd[j - 1]);
   };
   if (ex.kind == ExperimentTable::Kind::Shots) {
@@ -251,10 +240,10 @@ std::string comparison_csv(const Comparison& c) {
 
 std::string experiment_points_csv(const ExperimentTable& ex) {
   std::string s = "kind,velocity_m_s,depth_mm\n";
-  for (const auto& p : ex.shots) s += std::string(p.perforated ? "perforation" : "stop") + "," + num(p.velocity) + "," + opt(p.depth) + "\n";
+  for (const auto& p : ex.shots) s += std::string(p.perforated ? "perforation" : "stop") + "," + deck::g_text(p.velocity, 10) + "," + opt(p.depth) + "\n";
   for (const auto& p : ex.summaries) {
-    if (p.perforation_velocity) s += "perforation_velocity," + num(*p.perforation_velocity) + ",\n";
-    if (p.max_depth) s += "max_depth,," + num(*p.max_depth) + "\n";
+    if (p.perforation_velocity) s += "perforation_velocity," + deck::g_text(*p.perforation_velocity, 10) + ",\n";
+    if (p.max_depth) s += "max_depth,," + deck::g_text(*p.max_depth, 10) + "\n";
   }
   return s;
 }

@@ -1,4 +1,5 @@
 #include "analysis/shot_tracker.hpp"
+#include "deck/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,11 +11,8 @@ namespace {
 
 double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", std::isfinite(v) ? v : 0.0);
-  return b;
-}
+// A JSON number: null where there is none.
+std::string num(double v) { return std::isfinite(v) ? deck::g_text(v, 10) : "null"; }
 
 constexpr double kFullyDamaged = 0.99;
 
@@ -205,23 +203,21 @@ void ShotTracker::finish(const solver::State& s) {
     return t;
   };
   // Fragments among the target's active particles, where they are now.
-  std::vector<std::size_t> which;  // target particles still computed
-  std::vector<std::array<double, 3>> x;
+  std::vector<std::array<double, 3>> x;  // the target's particles still computed
   std::vector<double> mass, volume;
   std::vector<std::uint8_t> anchored;
   double mean_volume = 0;
   for (std::size_t k = 0; k < s.particles.n; ++k) {
     if (is_projectile_part_[static_cast<std::size_t>(s.particles.part[k])] || !s.particles.active[k]) continue;
     const auto i = static_cast<std::size_t>(s.particles.node[k]);
-    which.push_back(k);
     x.push_back({nd.x[i], nd.y[i], nd.z[i]});
     mass.push_back(nd.mass[i]);
     volume.push_back(s.particles.rho[k] > 0 ? nd.mass[i] / s.particles.rho[k] : 0.0);
     anchored.push_back(nd.owner[i] == solver::Nodes::kTiedSlave ? 1 : 0);
     mean_volume += volume.back();
   }
-  if (!which.empty()) {
-    mean_volume /= static_cast<double>(which.size());
+  if (!x.empty()) {
+    mean_volume /= static_cast<double>(x.size());
     fragments_ = find_fragments(x, mass, volume, anchored, 1.5 * std::cbrt(mean_volume));
   }
   std::vector<TargetPoint> points;
@@ -292,10 +288,9 @@ std::string ShotTracker::json() const {
 
 void ShotTracker::visit(io::Archive& a) {
   if (!active_) return;
-  std::vector<double> v(6);
+  std::vector<double> v(5);
   judge_->save(v.data());
   v[4] = next_tracer_;
-  v[5] = over_.empty() ? 0 : 1;
   a.doubles("analysis/shot", v);
   judge_->restore(v.data());
   next_tracer_ = v[4];

@@ -36,6 +36,9 @@ class ShotTracker {
   // Call after the solver is built and before a restart is read: the state is the deck's t = 0.
   // Throws std::runtime_error for a named part that does not exist or has no nodes.
   ShotTracker(const model::Model& m, const solver::ExplicitSolver& solver, const solver::State& s, const ShotOptions& o);
+  ~ShotTracker();
+  ShotTracker(const ShotTracker&) = delete;
+  ShotTracker& operator=(const ShotTracker&) = delete;
   bool active() const { return active_; }  // false: nothing moves at t = 0 (no shot to measure)
   std::string why_inactive() const { return why_inactive_; }
 
@@ -76,11 +79,6 @@ class ShotTracker {
   FragmentResult fragments_;
   double ejected_mass_ = 0, target_mass_ = 0;
   bool finished_ = false, plug_ = false;
-
- public:
-  ~ShotTracker();
-  ShotTracker(const ShotTracker&) = delete;
-  ShotTracker& operator=(const ShotTracker&) = delete;
 };
 
 }  // namespace crater::analysis

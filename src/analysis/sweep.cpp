@@ -8,15 +8,10 @@
 #include <stdexcept>
 
 #include "deck/fortran_number.hpp"
+#include "deck/number_text.hpp"
 
 namespace crater::analysis {
 namespace {
-
-std::string g10(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
 
 // The value after "key": in `text` from `from` on (our own result.json: one key per line).
 std::optional<double> number_after(const std::string& text, const std::string& key, std::size_t from = 0) {
@@ -73,7 +68,7 @@ SweepParam parse_sweep_param(const std::string& text) {
   return p;
 }
 
-std::string run_folder_name(const std::string& param, double value) { return param + "_" + g10(value); }
+std::string run_folder_name(const std::string& param, double value) { return param + "_" + deck::g_text(value, 10); }
 
 SweepRow read_run(const std::string& folder, double value) {
   SweepRow r;
@@ -109,14 +104,14 @@ void write_sweep_csv(const std::string& path, const std::vector<std::string>& co
   for (const auto& c : comments) o << "# " << c << "\n";
   o << "value,depth,residual_velocity,perforated,crater_radius,crater_depth,scab_radius,scab_depth,ejected_mass,fragments,"
        "energy_ratio,wall_time_s,peak_memory_mb,termination,run\n";
-  auto f = [](double v) { return std::isfinite(v) ? g10(v) : std::string("nan"); };
+  auto f = [](double v) { return std::isfinite(v) ? deck::g_text(v, 10) : std::string("nan"); };
   for (const auto& r : rows) {
     if (!r.finished) {
-      o << g10(r.value) << ",nan,nan,0,nan,nan,nan,nan,nan,0,nan,nan,nan," << (r.termination.empty() ? "not run" : r.termination)
+      o << deck::g_text(r.value, 10) << ",nan,nan,0,nan,nan,nan,nan,nan,0,nan,nan,nan," << (r.termination.empty() ? "not run" : r.termination)
         << "," << r.run << "\n";
       continue;
     }
-    o << g10(r.value) << "," << f(r.depth) << "," << f(r.residual_velocity) << "," << (r.perforated ? 1 : 0) << ","
+    o << deck::g_text(r.value, 10) << "," << f(r.depth) << "," << f(r.residual_velocity) << "," << (r.perforated ? 1 : 0) << ","
       << f(r.crater_radius) << "," << f(r.crater_depth) << "," << f(r.scab_radius) << "," << f(r.scab_depth) << ","
       << f(r.ejected_mass) << "," << r.fragments << "," << f(r.energy_ratio) << "," << f(r.wall_time_s) << ","
       << f(r.peak_memory_mb) << "," << r.termination << "," << r.run << "\n";

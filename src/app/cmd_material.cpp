@@ -33,20 +33,6 @@ int usage(const std::string& why) {
   return kExitUsage;
 }
 
-// "--name value" or "--name=value" at args[i]: true with `value` set (i moved past it), or
-// false if args[i] is another option; `error` is set when --name has no value.
-bool take(const std::vector<std::string>& args, std::size_t& i, const std::string& name, std::string& value,
-          std::string& error) {
-  if (args[i].rfind(name + "=", 0) == 0) {
-    value = args[i].substr(name.size() + 1);
-    return true;
-  }
-  if (args[i] != name) return false;
-  if (i + 1 >= args.size()) error = name + " needs a value";
-  else value = args[++i];
-  return true;
-}
-
 int run(const std::vector<std::string>& args) {
   if (args.empty() || args[0] != "cscm") return usage(args.empty() ? "which material?" : "unknown material '" + args[0] + "'");
   std::optional<double> fpc, dagg;
@@ -56,14 +42,14 @@ int run(const std::vector<std::string>& args) {
   bool cases = true;
   for (std::size_t i = 1; i < args.size(); ++i) {
     std::string v, error;
-    if (take(args, i, "--fpc", v, error)) {
+    if (take_value(args, i, "--fpc", v, error)) {
       if (error.empty() && !(fpc = deck::parse_fortran_real(deck::trim(v)))) error = "--fpc " + v + ": not a number";
-    } else if (take(args, i, "--dagg", v, error)) {
+    } else if (take_value(args, i, "--dagg", v, error)) {
       if (error.empty() && !(dagg = deck::parse_fortran_real(deck::trim(v)))) error = "--dagg " + v + ": not a number";
-    } else if (take(args, i, "--units", v, error)) {
+    } else if (take_value(args, i, "--units", v, error)) {
       units = deck::parse_integer(deck::trim(v));
       if (error.empty() && (!units || !cscm::valid_units(static_cast<int>(*units)))) error = "--units " + v + ": must be 0-4";
-    } else if (take(args, i, "--out", v, error)) {
+    } else if (take_value(args, i, "--out", v, error)) {
       out_dir = v;
     } else if (args[i] == "--no-cases") {
       cases = false;

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include "app/python_plot.hpp"
 #include "deck/fortran_number.hpp"
 #include "deck/reader.hpp"
+#include "deck/number_text.hpp"
 
 namespace crater::app {
 namespace {
@@ -72,14 +74,13 @@ bool run_all(const Plan& plan, const std::vector<double>& values, std::map<doubl
       queue.pop_front();
       const std::string folder = (fs::path(plan.dir) / analysis::run_folder_name(plan.name, v)).string();
       fs::create_directories(folder);
-      char value[40];
-      std::snprintf(value, sizeof value, "%.10g", v);
+      const std::string value = deck::g_text(v, 10);
       std::vector<std::string> args = {"crater", "run", plan.deck, "-o", folder, "--quiet", "--threads", std::to_string(plan.threads),
                                        "--set", plan.name + "=" + value};
       for (const auto& [k, x] : plan.sets) args.insert(args.end(), {"--set", k + "=" + x});
       const bool resume = fs::exists(fs::path(folder) / "restart.h5") && fs::exists(fs::path(folder) / "result.json");
       if (resume) args.insert(args.end(), {"--restart", (fs::path(folder) / "restart.h5").string()});
-      std::printf("%s %s = %s in %s\n", resume ? "continuing" : "running", plan.name.c_str(), value, folder.c_str());
+      std::printf("%s %s = %s in %s\n", resume ? "continuing" : "running", plan.name.c_str(), value.c_str(), folder.c_str());
       std::fflush(stdout);
       const pid_t pid = fork();
       if (pid == 0) {
@@ -184,9 +185,7 @@ int run(const std::vector<std::string>& args) {
   // meshes the deck names by their cache names are made before the runs start side by side.
   {
     deck::Overrides o = plan.sets;
-    char value[40];
-    std::snprintf(value, sizeof value, "%.10g", bisect ? lo : param.lo);
-    o.emplace_back(plan.name, value);
+    o.emplace_back(plan.name, deck::g_text(bisect ? lo : param.lo, 10));
     const auto d = deck::read_deck(plan.deck, o);
     std::fputs(d->diag.format_all().c_str(), stderr);
     if (!d->ok()) {

@@ -12,6 +12,18 @@ std::vector<Command>& registry() {
 RegisterCommand::RegisterCommand(Command c) { registry().push_back(std::move(c)); }
 const std::vector<Command>& commands() { return registry(); }
 
+bool take_value(const std::vector<std::string>& args, std::size_t& i, const std::string& name, std::string& value,
+                std::string& error) {
+  if (args[i].rfind(name + "=", 0) == 0) {
+    value = args[i].substr(name.size() + 1);
+    return true;
+  }
+  if (args[i] != name) return false;
+  if (i + 1 >= args.size()) error = name + " needs a value";
+  else value = args[++i];
+  return true;
+}
+
 bool take_set_option(const std::vector<std::string>& args, std::size_t& i,
                      std::vector<std::pair<std::string, std::string>>& out, std::string& error) {
   std::string spec;

@@ -24,6 +24,11 @@ struct RegisterCommand {
 };
 const std::vector<Command>& commands();
 
+// "--name value" or "--name=value" at args[i]: true with `value` set (i moved past it), or
+// false if args[i] is another option; `error` is set when --name has no value.
+bool take_value(const std::vector<std::string>& args, std::size_t& i, const std::string& name, std::string& value,
+                std::string& error);
+
 // --set NAME=VALUE (or --set=NAME=VALUE): appends to `out`; false with a message if malformed.
 bool take_set_option(const std::vector<std::string>& args, std::size_t& i, std::vector<std::pair<std::string, std::string>>& out,
                      std::string& error);

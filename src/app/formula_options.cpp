@@ -4,23 +4,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/command.hpp"
 #include "deck/fortran_number.hpp"
 
 namespace crater::app {
 
 namespace an = analysis;
-
-bool take_value(const std::vector<std::string>& args, std::size_t& i, const std::string& name, std::string& value,
-                std::string& error) {
-  if (args[i].rfind(name + "=", 0) == 0) {
-    value = args[i].substr(name.size() + 1);
-    return true;
-  }
-  if (args[i] != name) return false;
-  if (i + 1 >= args.size()) error = name + " needs a value";
-  else value = args[++i];
-  return true;
-}
 
 std::optional<double> option_number(const std::string& name, const std::string& value, std::string& error) {
   const auto v = deck::parse_fortran_real(deck::trim(value));

@@ -10,10 +10,6 @@
 
 namespace crater::app {
 
-// "--name value" or "--name=value" at args[i]: true with `value` set (i moved past it), or
-// false if args[i] is another option; `error` is set when --name has no value.
-bool take_value(const std::vector<std::string>& args, std::size_t& i, const std::string& name, std::string& value,
-                std::string& error);
 // A real number from an option's value; error "NAME VALUE: not a number" if not.
 std::optional<double> option_number(const std::string& name, const std::string& value, std::string& error);
 

@@ -89,6 +89,12 @@ std::string card_number(double v) {
   return closest(all, kWidth)->text;
 }
 
+std::string g_text(double v, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
 std::string e16(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%16.9e", v == 0 ? 0.0 : v);

@@ -8,6 +8,9 @@ namespace crater::deck {
 // 5e-7, otherwise the 10-character text that reads back closest.
 std::string card_number(double v);
 
+// v as printf's %.<digits>g writes it: for messages, summaries and canonical names.
+std::string g_text(double v, int digits = 6);
+
 // v in a 16-column field (*NODE's coordinates, *ELEMENT_SPH's mass): 10 significant digits.
 std::string e16(double v);
 

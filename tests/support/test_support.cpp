@@ -63,11 +63,12 @@ int line_of(const std::string& text, const std::string& start) {
 std::string source_path(const std::string& relative) { return std::string(CRATER_SOURCE_DIR) + "/" + relative; }
 
 namespace {
-std::string file_bytes(const std::filesystem::path& p) {
+}  // namespace
+
+std::string file_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
-}  // namespace
 
 void expect_same_bytes_across_threads_and_restart(const std::string& deck, const std::string& split,
                                                   const std::vector<std::string>& files,
@@ -83,10 +84,10 @@ void expect_same_bytes_across_threads_and_restart(const std::string& deck, const
   run("-o '" + part.string() + "' --set ENDT=" + split + " --threads 2");
   run("--restart '" + (part / "restart.h5").string() + "' --threads 1");
   for (const auto& f : files) {
-    const auto a = file_bytes(one / f);
+    const auto a = file_text(one / f);
     EXPECT_FALSE(a.empty()) << f;
-    EXPECT_TRUE(a == file_bytes(two / f)) << f << " differs between 1 and 2 threads";
-    EXPECT_TRUE(a == file_bytes(part / f)) << f << " differs after the restart";
+    EXPECT_TRUE(a == file_text(two / f)) << f << " differs between 1 and 2 threads";
+    EXPECT_TRUE(a == file_text(part / f)) << f << " differs after the restart";
   }
 }
 

@@ -32,6 +32,9 @@ RunResult run_crater(const std::string& args);
 
 std::string source_path(const std::string& relative);  // a path in the source tree
 
+// A file's whole content ("" if it cannot be read).
+std::string file_text(const std::filesystem::path& p);
+
 // Runs tests/decks/good/<deck> (which has *PARAMETER ENDT for its end time) whole with one
 // thread into dir/one and with two into dir/two, and stopped at ENDT = split with two threads
 // then continued from its restart with one into dir/part; each of `files` must be written and

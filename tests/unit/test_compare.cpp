@@ -202,13 +202,6 @@ TEST(Compare, ShotsLinearAndQuadratic) {
   EXPECT_NE(csv.find("ballistic_limit,,1250,1350,m/s,-100,"), std::string::npos) << csv;
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 TEST(CompareCli, PrintsWritesAndExitCodes) {
   test::TempDir dir;
   const auto sweep = dir.write("sweep.csv", kSweep);
@@ -224,7 +217,7 @@ TEST(CompareCli, PrintsWritesAndExitCodes) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("ballistic_limit"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("plot not written"), std::string::npos) << r.out;
-  const auto csv = read(dir.path() / "fig" / "compare.csv");
+  const auto csv = test::file_text(dir.path() / "fig" / "compare.csv");
   EXPECT_NE(csv.find("deepest_stop,1200,31.4,32.5,mm,"), std::string::npos) << csv;
   EXPECT_TRUE(fs::exists(dir.path() / "fig" / "compare_formulas.csv"));
   EXPECT_TRUE(fs::exists(dir.path() / "fig" / "compare_experiment.csv"));

@@ -11,6 +11,7 @@
 
 #include "meshes/mesh_cache.hpp"
 #include "meshes/plate_layout.hpp"
+#include "support/mesh_test_support.hpp"
 #include "support/test_support.hpp"
 
 namespace crater {
@@ -18,23 +19,11 @@ namespace {
 
 using meshes::MeshParams;
 
-const meshes::MeshKind& plate() {
-  const auto* k = meshes::find_mesh_kind("plate");
-  EXPECT_NE(k, nullptr);
-  return *k;
-}
+const meshes::MeshKind& plate() { return test::mesh_kind("plate"); }
 
-MeshParams params(std::initializer_list<std::pair<const char*, const char*>> set) {
-  MeshParams p(plate().params);
-  for (const auto& [k, v] : set) p.set(k, v);
-  return p;
-}
+MeshParams params(std::initializer_list<std::pair<const char*, const char*>> set) { return test::mesh_params(plate(), set); }
 
-double json_number(const meshes::SummaryJson& s, const std::string& key) {
-  const std::string v = s.value(key);
-  EXPECT_FALSE(v.empty()) << key;
-  return v.empty() ? NAN : std::stod(v);
-}
+double json_number(const meshes::SummaryJson& s, const std::string& key) { return test::summary_number(s, key); }
 
 const meshes::MeshNodeSet* node_set(const meshes::MeshDeck& d, std::int64_t id) {
   for (const auto& s : d.node_sets)
@@ -97,7 +86,7 @@ TEST(MeshPlate, OuterElementsGrowFromTheCoreBoundary) {
   ASSERT_GT(v.size(), 20u);
   // On y = 0 the hexahedra start at the core boundary, x = 54, with an element of `hex` (3 mm).
   EXPECT_EQ(v[0], 54.0);
-  EXPECT_NEAR(v[1] - v[0], 3.0, 1e-6);  // gmsh places progression nodes to about 1e-9
+  EXPECT_NEAR(v[1] - v[0], 3.0, 5e-8);  // gmsh places progression nodes to about 1e-8 (9e-9 seen)
   double largest_ratio = 0;
   for (std::size_t i = 1; i + 1 < v.size(); ++i) largest_ratio = std::max(largest_ratio, (v[i + 1] - v[i]) / (v[i] - v[i - 1]));
   EXPECT_LE(largest_ratio, 1.015 + 1e-9);
@@ -176,7 +165,7 @@ TEST(MeshPlate, PerturbedLatticeIsSeededBoundedAndStillTied) {
 }
 
 // The thesis's 1.5 particles/mm: a spacing written to ten digits divides the 54 mm core and the
-// 50 mm thickness (81 x 81 x 75 cells), and the volumes still close to round-off.
+// 50 mm thickness (81 x 81 x 75 cells, the thesis's 492 075 particles).
 TEST(MeshPlate, FifteenTenthsParticlesPerMillimetre) {
   const MeshParams p = params({{"dx", "0.6666666667"}});
   const auto L = meshes::plate_layout(p);

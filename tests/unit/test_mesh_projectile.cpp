@@ -15,6 +15,7 @@
 #include "fem/hex_geometry.hpp"
 #include "meshes/gmsh_session.hpp"
 #include "meshes/mesh_cache.hpp"
+#include "support/mesh_test_support.hpp"
 #include "support/test_support.hpp"
 
 namespace crater {
@@ -24,23 +25,11 @@ using meshes::MeshParams;
 constexpr double kPi = std::numbers::pi;
 constexpr double kRho = 7.83e-6;
 
-const meshes::MeshKind& projectile() {
-  const auto* k = meshes::find_mesh_kind("projectile");
-  EXPECT_NE(k, nullptr);
-  return *k;
-}
+const meshes::MeshKind& projectile() { return test::mesh_kind("projectile"); }
 
-MeshParams params(std::initializer_list<std::pair<const char*, const char*>> set) {
-  MeshParams p(projectile().params);
-  for (const auto& [k, v] : set) p.set(k, v);
-  return p;
-}
+MeshParams params(std::initializer_list<std::pair<const char*, const char*>> set) { return test::mesh_params(projectile(), set); }
 
-double json_number(const meshes::SummaryJson& s, const std::string& key) {
-  const std::string v = s.value(key);
-  EXPECT_FALSE(v.empty()) << key;
-  return v.empty() ? NAN : std::stod(v);
-}
+double json_number(const meshes::SummaryJson& s, const std::string& key) { return test::summary_number(s, key); }
 
 // The deck's own moments, computed here from its cards: volume (hexahedra) or mass
 // (particles), centre and the second moments about the origin.

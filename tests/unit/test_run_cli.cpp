@@ -10,13 +10,6 @@
 namespace crater {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(RunCli, ExampleDeckWritesItsOutputs) {
   test::TempDir dir;
   auto r = test::run_crater("run '" + test::source_path("decks/examples/bar_wave.k") + "' -o '" + dir.path().string() +
@@ -24,13 +17,13 @@ TEST(RunCli, ExampleDeckWritesItsOutputs) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   for (const char* f : {"glstat.csv", "nodout.csv", "result.json", "crater.log"})
     EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
-  const std::string json = slurp(dir.path() / "result.json");
+  const std::string json = test::file_text(dir.path() / "result.json");
   EXPECT_NE(json.find("\"termination\": \"end time\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"ENDT\": 0.005"), std::string::npos) << json;  // the parameters in force, after --set
-  const std::string log = slurp(dir.path() / "crater.log");
+  const std::string log = test::file_text(dir.path() / "crater.log");
   EXPECT_NE(log.find("wall time by phase"), std::string::npos) << log;
   // nodout: two history nodes per output time; the first row is t = 0 at rest.
-  const std::string nodout = slurp(dir.path() / "nodout.csv");
+  const std::string nodout = test::file_text(dir.path() / "nodout.csv");
   EXPECT_EQ(nodout.substr(0, nodout.find('\n')), "time,node,x,y,z,dx,dy,dz,vx,vy,vz,ax,ay,az");
 }
 
@@ -39,7 +32,7 @@ TEST(RunCli, TheReadersDecksRun) {
   auto r = test::run_crater("run '" + test::source_path("tests/decks/good/split/main.k") + "' -o '" + dir.path().string() +
                             "' --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  const std::string json = slurp(dir.path() / "result.json");
+  const std::string json = test::file_text(dir.path() / "result.json");
   const auto at = json.find("\"energy_ratio\": ");
   ASSERT_NE(at, std::string::npos);
   const double ratio = std::stod(json.substr(at + 16));

@@ -13,13 +13,6 @@
 namespace crater {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(MeshScene, GeneratedQuarterPlateAndRigidSphereRun100CyclesWithoutAWarning) {
   test::TempDir dir;
   // A copy, so that the meshes are made in the temporary folder and not in the source tree.
@@ -30,7 +23,7 @@ TEST(MeshScene, GeneratedQuarterPlateAndRigidSphereRun100CyclesWithoutAWarning) 
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("crater: generated"), std::string::npos) << r.out;  // both meshes made on first use
-  const std::string log = slurp(out / "crater.log"), result = slurp(out / "result.json");
+  const std::string log = test::file_text(out / "crater.log"), result = test::file_text(out / "result.json");
   EXPECT_EQ(log.find("warning"), std::string::npos) << log;
   EXPECT_NE(log.find("460 of 460 slave nodes tied to 120 master faces"), std::string::npos) << log;
   EXPECT_NE(result.find("\"termination\": \"end cycle\""), std::string::npos) << result;

@@ -14,13 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
@@ -43,15 +36,15 @@ TEST(SweepRuns, AGridCollectsItsRunsAndResumesOnlyWhatIsMissing) {
   std::ofstream(out / "VEL_80" / "crater.stop") << "";
   auto r = test::run_crater(cmd);
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_NE(slurp(out / "sweep.csv").find("\n80,nan,nan,0,nan,nan,nan,nan,nan,0,nan,nan,nan,stopped,"), std::string::npos)
-      << slurp(out / "sweep.csv");
+  EXPECT_NE(test::file_text(out / "sweep.csv").find("\n80,nan,nan,0,nan,nan,nan,nan,nan,0,nan,nan,nan,stopped,"), std::string::npos)
+      << test::file_text(out / "sweep.csv");
   EXPECT_TRUE(fs::exists(out / "VEL_80" / "restart.h5"));
   // Again: the stopped run continues from its restart; the others are kept.
   r = test::run_crater(cmd);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(count(r.out, "continuing VEL = 80"), 1u) << r.out;
   EXPECT_EQ(count(r.out, "running VEL"), 0u) << r.out;
-  const std::string csv = slurp(out / "sweep.csv");
+  const std::string csv = test::file_text(out / "sweep.csv");
   EXPECT_NE(csv.find("value,depth,residual_velocity,perforated,crater_radius,crater_depth,scab_radius,scab_depth,"
                      "ejected_mass,fragments,energy_ratio,wall_time_s,peak_memory_mb,termination,run"),
             std::string::npos)
@@ -70,7 +63,7 @@ TEST(SweepRuns, AGridCollectsItsRunsAndResumesOnlyWhatIsMissing) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(count(r.out, "running VEL = 80"), 1u) << r.out;
   EXPECT_EQ(count(r.out, "running VEL"), 1u) << r.out;
-  EXPECT_EQ(slurp(out / "sweep.csv").find(",nan,"), std::string::npos);
+  EXPECT_EQ(test::file_text(out / "sweep.csv").find(",nan,"), std::string::npos);
 }
 
 TEST(SweepRuns, BisectionBracketsTheBallisticLimit) {
@@ -85,7 +78,7 @@ TEST(SweepRuns, BisectionBracketsTheBallisticLimit) {
   // The deck's limit lies between 65 and 80 m/s (tests/decks/good/sweep_block.k).
   EXPECT_NE(r.out.find("ballistic limit between 60 (stopped) and 80 (perforated)"), std::string::npos) << r.out;
   EXPECT_EQ(count(r.out, "running VEL"), 5u) << r.out;
-  EXPECT_NE(slurp(out / "sweep.csv").find("# ballistic limit between 60 (stopped) and 80 (perforated)"), std::string::npos);
+  EXPECT_NE(test::file_text(out / "sweep.csv").find("# ballistic limit between 60 (stopped) and 80 (perforated)"), std::string::npos);
   EXPECT_NE(r.out.find("Lambert-Jonas fit"), std::string::npos) << r.out;
 }
 
@@ -98,7 +91,7 @@ TEST(SweepRuns, ATinyRunIsMeasured) {
   const auto out = dir.path() / "one";
   const auto r = test::run_crater("run " + deck.string() + " --quiet --set VEL=110 -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  const std::string res = slurp(out / "result.json");
+  const std::string res = test::file_text(out / "result.json");
   EXPECT_NE(res.find("\"termination\": \"perforated\""), std::string::npos) << res;
   EXPECT_NE(res.find("\"projectile_parts\": [3]"), std::string::npos) << res;
   EXPECT_NE(res.find("\"direction\": [0, 0, -1]"), std::string::npos) << res;
@@ -134,7 +127,7 @@ TEST(SweepRuns, ATinyRunIsMeasured) {
   const auto g = test::run_crater("run " + deck.string() + " --quiet --set VEL=110 --direction 0,0,-2 --impact-face 1.5 -o " +
                                   given.string());
   ASSERT_EQ(g.exit_code, 0) << g.out;
-  const std::string gres = slurp(given / "result.json");
+  const std::string gres = test::file_text(given / "result.json");
   EXPECT_NE(gres.find("\"direction\": [0, 0, -1]"), std::string::npos) << gres;
   EXPECT_NE(gres.find("\"target_thickness\": 1,"), std::string::npos) << gres;
   EXPECT_EQ(test::run_crater("run " + deck.string() + " --direction 0,0").exit_code, 2);
