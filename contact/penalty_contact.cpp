@@ -32,6 +32,45 @@ std::string format(double v) {
   return s.str();
 }
 
+// Each rigid part's centroid (volume-weighted over its hexahedra), moved onto every SPH
+// symmetry plane its nodes touch: the centre of the whole body a cut model stands for.
+std::vector<Vec3> rigid_part_centres(const model::Model& m, const solver::Setup& setup) {
+  std::vector<Vec3> centre(m.parts.size(), Vec3{0, 0, 0});
+  std::vector<double> volume(m.parts.size(), 0.0);
+  std::vector<double> size(m.parts.size(), 0.0);
+  const auto point = [&](Index n) -> Vec3 {
+    const auto u = static_cast<std::size_t>(n);
+    return {m.nodes.x[u], m.nodes.y[u], m.nodes.z[u]};
+  };
+  for (std::size_t e = 0; e < m.hexes.size(); ++e) {
+    const auto part = static_cast<std::size_t>(m.hexes.part[e]);
+    if (m.hexes.part[e] == kNone || !setup.parts[part].material->rigid()) continue;
+    fem::HexNodes x;
+    for (std::size_t j = 0; j < 8; ++j) x[j] = point(m.hexes.node[e][j]);
+    const auto h = fem::measure_hex(x);
+    centre[part] = add(centre[part], mul(h.volume, h.centroid));
+    volume[part] += h.volume;
+    size[part] = std::max(size[part], std::cbrt(std::abs(h.volume)));
+  }
+  for (std::size_t part = 0; part < m.parts.size(); ++part) {
+    if (!(volume[part] > 0)) continue;
+    centre[part] = mul(1.0 / volume[part], centre[part]);
+    for (const auto& plane : m.sph_symmetry_planes) {
+      const Vec3 n = normalized(Vec3{plane.head[0] - plane.tail[0], plane.head[1] - plane.tail[1],
+                                     plane.head[2] - plane.tail[2]});
+      const Vec3 tail{plane.tail[0], plane.tail[1], plane.tail[2]};
+      bool touches = false;
+      for (std::size_t e = 0; e < m.hexes.size() && !touches; ++e) {
+        if (static_cast<std::size_t>(m.hexes.part[e]) != part || m.hexes.part[e] == kNone) continue;
+        for (std::size_t j = 0; j < 8 && !touches; ++j)
+          touches = std::abs(dot(n, sub(point(m.hexes.node[e][j]), tail))) <= 1e-6 * size[part];
+      }
+      if (touches) centre[part] = sub(centre[part], mul(dot(n, sub(centre[part], tail)), n));
+    }
+  }
+  return centre;
+}
+
 std::unique_ptr<Interface> make_penalty(const model::Model& m, const model::ContactInterface& c, std::size_t position,
                                         const solver::Setup& setup, solver::State& s) {
   return std::make_unique<PenaltyContact>(m, c, position, setup, s);
@@ -86,6 +125,9 @@ PenaltyContact::PenaltyContact(const model::Model& m, const model::ContactInterf
     const auto u = static_cast<std::size_t>(n);
     return {m.nodes.x[u], m.nodes.y[u], m.nodes.z[u]};
   };
+  const std::vector<Vec3> rigid_centre = rigid_part_centres(m, setup);
+  std::size_t rigid_segments = 0;
+  double rigid_depth_min = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < c.master_segments.size(); ++k) {
     const auto& f = c.master_segments[k];
     for (Index n : f) seg_nodes_.push_back(setup.node(n));
@@ -94,7 +136,7 @@ PenaltyContact::PenaltyContact(const model::Model& m, const model::ContactInterf
     if (!(area > 0))
       throw std::runtime_error(where + ": master segment " + std::to_string(k + 1) + " has no area");
     const Index e = c.master_element[k];
-    double k0 = 0, depth = 0.5 * std::sqrt(area);
+    double k0 = 0, depth = 0.5 * std::sqrt(area), half_depth = depth;
     if (e != kNone) {
       const auto ue = static_cast<std::size_t>(e);
       fem::HexNodes x;
@@ -103,6 +145,19 @@ PenaltyContact::PenaltyContact(const model::Model& m, const model::ContactInterf
       const double bulk = setup.parts[static_cast<std::size_t>(m.hexes.part[ue])].material->bulk_modulus();
       k0 = segment_stiffness(slsfac, c.sfs, bulk, area, volume);
       depth = 0.5 * volume / area;
+      half_depth = depth;
+      const auto part = static_cast<std::size_t>(m.hexes.part[ue]);
+      if (setup.parts[part].material->rigid()) {
+        // A rigid body's skin element is as thin as its mesher made it, and a slave one step
+        // past a thin skin is still inside the body: the depth that releases it is the face's
+        // distance from the body's centre plane (the centroid of the whole body, mirrored
+        // through the symmetry planes it is cut by), past which another face is nearer.
+        const Vec3 centroid = mul(0.25, add(add(a, b), add(cc, d)));
+        const Vec3 n = normalized(cross(sub(cc, a), sub(d, b)));
+        depth = std::max(depth, dot(n, sub(centroid, rigid_centre[part])));
+        ++rigid_segments;
+        rigid_depth_min = std::min(rigid_depth_min, depth);
+      }
     } else if (soft_ == 0) {
       throw std::runtime_error(where + ": master segment " + std::to_string(k + 1) +
                                " is a face of no hexahedron, so SOFT 0 has no stiffness for it (K A^2 / V of its "
@@ -110,11 +165,19 @@ PenaltyContact::PenaltyContact(const model::Model& m, const model::ContactInterf
     }
     seg_k0_.push_back(k0);
     seg_depth_.push_back(depth);
+    seg_half_depth_.push_back(e != kNone ? half_depth : depth);
     seg_area_.push_back(area);
     max_depth = std::max(max_depth, depth);
     area_sum += area;
   }
   reach_ = std::max(max_offset + master_offset_, max_depth);
+  // In front of a segment a slave is within reach at the contact thickness or the element's
+  // half depth (so a slave about to touch already bounds the step); behind it, down to the
+  // release depth.
+  for (std::size_t k = 0; k < seg_depth_.size(); ++k) {
+    seg_front_.push_back(std::max(max_offset + master_offset_, std::min(seg_depth_[k], seg_half_depth_[k])));
+    seg_reach_.push_back(std::max(seg_front_[k], seg_depth_[k]));
+  }
   const double mean_edge = seg_area_.empty() ? 0.0 : std::sqrt(area_sum / static_cast<double>(seg_area_.size()));
   margin_ = std::max(reach_, 0.5 * mean_edge);
 
@@ -142,6 +205,7 @@ PenaltyContact::PenaltyContact(const model::Model& m, const model::ContactInterf
   crossed_.assign(ns, 0);
   f_now_.assign(3 * node_.size(), 0), f_prev_.assign(3 * node_.size(), 0);
   box_.assign(6 * seg_k0_.size(), 0);
+  plane_.assign(5 * seg_k0_.size(), 0);
   // Each slave's own step: its particle's or its elements' (stable_dt combines them with the
   // spring).
   std::vector<std::int32_t> particle_of_node(s.nodes.n, -1);
@@ -164,6 +228,11 @@ PenaltyContact::PenaltyContact(const model::Model& m, const model::ContactInterf
   }
   msg << ", contact thickness of the slaves up to " << format(2 * max_offset) << ", bucket sort every " << bsort_
       << " cycles";
+  if (c.faces_on_symmetry_planes > 0)
+    msg << "; " << c.faces_on_symmetry_planes << " faces on SPH symmetry planes are no master segments";
+  if (rigid_segments > 0)
+    msg << "; " << rigid_segments << " rigid segments release slaves " << format(rigid_depth_min) << " to "
+        << format(max_depth) << " deep (their distance from the body's centre)";
   messages_.push_back(msg.str());
 }
 
@@ -248,11 +317,16 @@ void PenaltyContact::contact_slave(const solver::State& s, std::size_t i, double
     const auto seg = static_cast<std::size_t>(cand_.index[static_cast<std::size_t>(c)]);
     const double* b = &box_[6 * seg];
     if (p[0] < b[0] || p[0] > b[1] || p[1] < b[2] || p[1] > b[3] || p[2] < b[4] || p[2] > b[5]) continue;
+    // The plane through the segment's centroid, widened by its warp: a slave farther in front
+    // than the front reach, or deeper behind than the release depth, cannot be within reach.
+    const double* pl = &plane_[5 * seg];
+    const double side = pl[0] * p[0] + pl[1] * p[1] + pl[2] * p[2] - pl[3];
+    if (side > seg_front_[seg] + pl[4] || side < -seg_reach_[seg] - pl[4]) continue;
     const std::int32_t* sn = &seg_nodes_[4 * seg];
     if (sn[0] == me || sn[1] == me || sn[2] == me || sn[3] == me) continue;  // a slave is no face of its own
     const SegmentProjection proj = project_to_segment(p, segment(seg));
     // Ascending candidates and a strict comparison: ties go to the lowest segment.
-    if (proj.distance <= reach_ && (best < 0 || proj.distance < bp.distance)) {
+    if (proj.distance <= (proj.gap >= 0 ? seg_front_[seg] : seg_reach_[seg]) && (best < 0 || proj.distance < bp.distance)) {
       best = static_cast<std::int32_t>(seg);
       bp = proj;
     }
@@ -354,7 +428,19 @@ void PenaltyContact::forces(solver::State& s, double dt_next) {
         b[2] = std::min(b[2], nd.y[n]), b[3] = std::max(b[3], nd.y[n]);
         b[4] = std::min(b[4], nd.z[n]), b[5] = std::max(b[5], nd.z[n]);
       }
-      for (std::size_t d = 0; d < 3; ++d) b[2 * d] -= reach_, b[2 * d + 1] += reach_;
+      for (std::size_t d = 0; d < 3; ++d) b[2 * d] -= seg_reach_[k], b[2 * d + 1] += seg_reach_[k];
+      Vec3 x[4];
+      for (std::size_t a = 0; a < 4; ++a) {
+        const auto n = static_cast<std::size_t>(seg_nodes_[4 * k + a]);
+        x[a] = {nd.x[n], nd.y[n], nd.z[n]};
+      }
+      const Vec3 nrm = normalized(cross(sub(x[2], x[0]), sub(x[3], x[1])));
+      const Vec3 c = mul(0.25, add(add(x[0], x[1]), add(x[2], x[3])));
+      double* pl = &plane_[5 * k];
+      pl[0] = nrm[0], pl[1] = nrm[1], pl[2] = nrm[2], pl[3] = dot(nrm, c);
+      pl[4] = 0;
+      for (const Vec3& xa : x) pl[4] = std::max(pl[4], std::abs(dot(nrm, sub(xa, c))));
+      pl[4] = 2 * pl[4] + 1e-9 * std::sqrt(seg_area_[k]);
     }
   }
   // The slip of the last step is v(n-1/2) over dt(n-1/2), which drove the last call's forces.

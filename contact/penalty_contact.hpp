@@ -77,6 +77,10 @@ class PenaltyContact final : public Interface {
   // depth past which a slave is released (half its element's thickness V / A); its area.
   std::vector<std::int32_t> seg_nodes_;
   std::vector<double> seg_k0_, seg_depth_, seg_area_;
+  // Reach of each segment: in front of it (seg_front_) and overall (seg_reach_, down to the
+  // release depth behind it); a slave farther than these cannot touch it.
+  std::vector<double> seg_half_depth_, seg_front_, seg_reach_;
+  std::vector<double> plane_;  // 5 per segment, this step: unit normal, n . centroid, twice the warp
   double reach_ = 0;   // a slave farther than this from every segment cannot touch one
   double margin_ = 0;  // the candidates' extra reach: motion allowed between sorts
 

@@ -55,6 +55,7 @@ struct ContactInterface {
   std::vector<Index> slave_nodes;
   std::vector<std::array<Index, 4>> master_segments;
   std::vector<Index> master_element;
+  std::size_t faces_on_symmetry_planes = 0;  // a master part's exterior faces left out (resolve_contact.cpp)
   bool is_tied() const { return kind == Kind::Tied || kind == Kind::TiedOffset || kind == Kind::TiedConstrainedOffset; }
 };
 

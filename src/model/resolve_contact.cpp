@@ -2,9 +2,13 @@
 // nodes, ascending and unique. Masters are segments: a segment set's as written (each matched
 // to the hexahedron it is a face of), or the exterior faces of a part's (or part set's)
 // hexahedra: faces that no second hexahedron of the same selection shares, oriented outward.
+// A part's face lying in an SPH symmetry plane is no surface of the modelled body (its mirror
+// image is the body's own inside), so it is no master segment: a slave pressed into a quarter
+// projectile would otherwise be pushed across the plane by the face the cut left behind.
 #include "model/resolve_contact.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -33,6 +37,27 @@ bool normalise(Face& f) {
 }
 
 std::string id_str(DeckId id) { return std::to_string(id); }
+
+// Whether every node of the face lies on the plane, to 1e-6 of the face's size.
+bool on_plane(const Model& m, const Face& f, const SphSymmetryPlane& p) {
+  std::array<double, 3> n{};
+  double len = 0;
+  for (std::size_t d = 0; d < 3; ++d) n[d] = p.head[d] - p.tail[d], len += n[d] * n[d];
+  len = std::sqrt(len);
+  if (!(len > 0)) return false;
+  const auto coord = [&](Index v, std::size_t d) {
+    const auto u = static_cast<std::size_t>(v);
+    return d == 0 ? m.nodes.x[u] : d == 1 ? m.nodes.y[u] : m.nodes.z[u];
+  };
+  double size = 0;
+  for (std::size_t d = 0; d < 3; ++d) size = std::max(size, std::abs(coord(f[0], d) - coord(f[2], d)));
+  for (Index v : f) {
+    double dist = 0;
+    for (std::size_t d = 0; d < 3; ++d) dist += (coord(v, d) - p.tail[d]) * n[d] / len;
+    if (std::abs(dist) > 1e-6 * size) return false;
+  }
+  return true;
+}
 
 class ContactResolver {
  public:
@@ -169,6 +194,11 @@ class ContactResolver {
       }
       for (const auto& [f, e] : faces)
         if (count[key_of(f)] == 1) {
+          if (std::any_of(m_.sph_symmetry_planes.begin(), m_.sph_symmetry_planes.end(),
+                          [&](const SphSymmetryPlane& p) { return on_plane(m_, f, p); })) {
+            ++c.faces_on_symmetry_planes;
+            continue;
+          }
           c.master_segments.push_back(f);
           c.master_element.push_back(e);
         }

@@ -226,6 +226,42 @@ TEST(PenaltyContact, ASlavePushedThroughIsReportedOnce) {
   EXPECT_EQ(b->ic->messages().size(), 1u);
 }
 
+TEST(PenaltyContact, ARigidCutBodyDropsItsSymmetryFacesAndReleasesAtItsCentre) {
+  // The unit cube made rigid and cut by the SPH symmetry plane x = 0: its face there is no
+  // surface of the whole body (a 2 x 1 x 1 box centred on x = 0), so it is no segment, and each
+  // face releases slaves at its distance from the whole body's centre (0, 0.5, 0.5): 1 for the
+  // face x = 1, 0.5 for the others (as 0.5 V / A of the element).
+  std::string deck = test::cube_deck(particle("0.3,0.5,0.45", "*CONTACT_NODES_TO_SURFACE\n2,1,3,3\n\n\n",
+                                              "*BOUNDARY_SPH_SYMMETRY_PLANE\n0,0,0,1,0,0\n"));
+  const std::string elastic = "*MAT_ELASTIC\n         1   7.85e-6     210.0       0.3\n";
+  ASSERT_NE(deck.find(elastic), std::string::npos);
+  deck.replace(deck.find(elastic), elastic.size(), "*MAT_RIGID\n         1   7.85e-6     210.0       0.3\n");
+  auto b = std::make_unique<Bench>();
+  b->r = test::read_text(deck);
+  ASSERT_TRUE(b->r->ok()) << b->r.messages;
+  b->setup = solver::build(b->r->model, b->s);
+  const auto& c = b->r->model.contacts.at(0);
+  EXPECT_EQ(c.faces_on_symmetry_planes, 1u);
+  b->ic = (*interface_factory(c.kind))(b->r->model, c, 0, b->setup, b->s);
+  auto& pc = b->pc();
+  ASSERT_EQ(pc.segment_count(), 5u);
+  int deep = 0;
+  for (std::size_t k = 0; k < 5; ++k) {
+    const double d = pc.release_depth(k);
+    EXPECT_TRUE(std::abs(d - 0.5) < 1e-12 || std::abs(d - 1.0) < 1e-12) << d;
+    deep += std::abs(d - 1.0) < 1e-12;
+  }
+  EXPECT_EQ(deep, 1);
+  // 0.3 inside the cut face and 0.45 above the bottom: the bottom is the nearest surface, so the
+  // particle goes down, not across the plane.
+  b->step(1e-4);
+  const Vec3 f = b->f(101);
+  EXPECT_EQ(f[0], 0.0);
+  EXPECT_LT(f[2], 0.0);
+  EXPECT_NE(b->ic->messages().back().find("1 faces on SPH symmetry planes are no master segments"), std::string::npos)
+      << b->ic->messages().back();
+}
+
 TEST(PenaltyContact, EnergyIsTheWorkTheForcesTookFromTheMotion) {
   // A particle driven into the face at a constant speed v: the spring's energy k p^2 / 2 is what
   // the force took, to the trapezoid's round-off (exact here: p grows linearly).

@@ -28,11 +28,28 @@ TEST(MeshScene, GeneratedQuarterPlateAndRigidSphereRun100CyclesWithoutAWarning) 
   EXPECT_NE(log.find("460 of 460 slave nodes tied to 120 master faces"), std::string::npos) << log;
   EXPECT_NE(result.find("\"termination\": \"end cycle\""), std::string::npos) << result;
   EXPECT_NE(result.find("\"cycles\": 100,"), std::string::npos) << result;
-  // The energy ratio (glstat's definition) stays within 0.5 % over the first contact.
+  // The energy ratio (glstat's definition) stays within 2 % over the first contact. The
+  // renormalised form (FORM 1, the thesis's) does not conserve energy exactly: this scene
+  // gains 1.2 % in 100 cycles with it and 0.2 % with FORM 0.
   const auto at = result.find("\"energy_ratio\": ");
   ASSERT_NE(at, std::string::npos);
   const double ratio = std::stod(result.substr(at + 16));
-  EXPECT_NEAR(ratio, 1.0, 5e-3);
+  EXPECT_NEAR(ratio, 1.0, 2e-2);
+  // The contact holds the particles: 100 cycles (7.6 mm of travel) take the sphere from 1000 to
+  // 653 m/s, a mean resisting pressure of 1.6 GPa on its section, as Forrestal's cavity
+  // expansion gives (S f'c + N* rho v^2 with S = 82 f'c^-0.544 = 10.8 and N* = 0.5 for a
+  // sphere: 0.45 + 1.15 (v / 1000 m/s)^2 GPa, 1.0 to 1.6 GPa over these speeds). While
+  // slaves slipped through the sphere's thin skin elements it kept 99 % of its speed.
+  std::istringstream rbd(test::file_text(out / "rbdout.csv"));
+  std::string line, last;
+  while (std::getline(rbd, line))
+    if (!line.empty()) last = line;
+  std::vector<std::string> col;
+  std::istringstream cells(last);
+  for (std::string c; std::getline(cells, c, ',');) col.push_back(c);
+  ASSERT_GE(col.size(), 11u) << last;
+  EXPECT_LT(std::stod(col[10]), -550.0) << last;  // vz: still moving down
+  EXPECT_GT(std::stod(col[10]), -800.0) << last;  // and slowed by the particles it meets
   // Read again: the cached meshes are used, not made again.
   const auto again = test::run_crater("check " + deck.string());
   EXPECT_EQ(again.exit_code, 0) << again.out;
