@@ -14,15 +14,25 @@ namespace {
 
 const std::string kVersionTag = "crater-mesh-version ";
 
-// The generator version recorded in a cached file's header, or -1.
-int recorded_version(const fs::path& path) {
+const std::string kParametersTag = "$ parameters: ";
+
+// The generator version and the parameters recorded in a cached file's header (-1 and empty
+// when it has none: not a file crater made).
+struct Recorded {
+  int version = -1;
+  std::string parameters;
+};
+Recorded recorded(const fs::path& path) {
   std::ifstream in(path);
   std::string line;
+  Recorded r;
   for (int i = 0; i < 8 && std::getline(in, line); ++i) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     const auto at = line.find(kVersionTag);
-    if (at != std::string::npos) return std::atoi(line.c_str() + at + kVersionTag.size());
+    if (at != std::string::npos) r.version = std::atoi(line.c_str() + at + kVersionTag.size());
+    if (line.rfind(kParametersTag, 0) == 0) r.parameters = line.substr(kParametersTag.size());
   }
-  return -1;
+  return r;
 }
 
 const bool kRegistered = [] {
@@ -57,12 +67,15 @@ std::optional<CacheName> parse_cache_name(const std::string& file_name) {
   const std::string stem = base.substr(0, base.size() - 2);
   const auto last = stem.rfind('_'), first = stem.find('_');
   if (last == std::string::npos) return std::nullopt;
-  const std::string hash = stem.substr(last + 1);
-  if (hash.size() != 8 || hash.find_first_not_of("0123456789abcdef") != std::string::npos) return std::nullopt;
+  std::string hash = stem.substr(last + 1);
+  const bool hashed = hash.size() == 8 && hash.find_first_not_of("0123456789abcdef") == std::string::npos;
+  // Without the hash, the name must spell at least one NAME=VALUE (so "plate.k" stays a user's).
+  if (!hashed && hash.find('=') == std::string::npos) return std::nullopt;
   const MeshKind* kind = find_mesh_kind(stem.substr(0, first));
   if (!kind) return std::nullopt;
+  if (!hashed) hash.clear();
   CacheName c{kind, MeshParams(kind->params), hash};
-  std::string fields = first == last ? "" : stem.substr(first + 1, last - first - 1);
+  std::string fields = first == last ? "" : stem.substr(first + 1, hashed ? last - first - 1 : std::string::npos);
   while (!fields.empty()) {
     const auto end = fields.find('_');
     const std::string f = fields.substr(0, end);
@@ -112,7 +125,17 @@ bool provide_cached_mesh(const std::string& path, std::string& error) {
     return true;
   }
   if (!c) return false;
-  if (parameter_hash(*c->kind, c->params) != c->hash) {
+  std::error_code ec;
+  if (c->hash.empty()) {
+    // A name without the hash (as a deck builds one from its parameters): the file is current
+    // when its header records this generator and these parameters; a file crater did not make
+    // is the user's, and is read as it is.
+    if (fs::exists(path, ec)) {
+      const Recorded r = recorded(path);
+      if (r.version < 0) return false;
+      if (r.version == kMeshGeneratorVersion && r.parameters == c->params.canonical()) return true;
+    }
+  } else if (parameter_hash(*c->kind, c->params) != c->hash) {
     std::string want;
     try {
       want = "this crater names them '" + cache_file_name(*c->kind, c->params) + "'";
@@ -123,8 +146,7 @@ bool provide_cached_mesh(const std::string& path, std::string& error) {
             "; a parameter's default may have changed)";
     return true;
   }
-  std::error_code ec;
-  if (fs::exists(path, ec) && recorded_version(path) == kMeshGeneratorVersion) return true;
+  if (!c->hash.empty() && fs::exists(path, ec) && recorded(path).version == kMeshGeneratorVersion) return true;
   try {
     const auto t0 = std::chrono::steady_clock::now();
     generate_mesh_file(*c->kind, c->params, path);

@@ -3,7 +3,10 @@
 // that differ from their defaults and a hash of the whole parameter set:
 //   plate_8c1d2e3f.k                     the default quarter plate
 //   plate_dx=0.5_sym=full_1a2b3c4d.k     a full plate with 0.5 mm particles
-// so the name alone says how to make the file. `crater mesh` writes files under these names; a
+// so the name alone says how to make the file. A deck that builds the name from its
+// *PARAMETERs ("plate_dx=&SPACING.k") cannot compute the hash: a name without it is a cache
+// name too when it spells at least one NAME=VALUE, and such a file is current when the
+// parameters its header records are the name's. `crater mesh` writes files under these names; a
 // deck may *INCLUDE such a name before the file exists, and reading the deck (crater run,
 // crater check) generates it beside the including file. A cached file records the generator
 // version that wrote it and is made again when the generator has changed since.

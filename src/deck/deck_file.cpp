@@ -28,9 +28,10 @@ std::string upper(std::string_view s) {
 
 class Reader {
  public:
-  Reader(SourceFiles& files, Diagnostics& diag) : files_(files), diag_(diag) {}
+  Reader(SourceFiles& files, Diagnostics& diag, const BlockSink& sink, const IncludeNameLookup& lookup)
+      : files_(files), diag_(diag), sink_(sink), lookup_(lookup) {}
 
-  void read_file(const fs::path& path, SourceLoc from, std::vector<Block>& out) {
+  void read_file(const fs::path& path, SourceLoc from) {
     std::error_code ec;
     fs::path canon = fs::weakly_canonical(path, ec);
     std::string key = ec ? path.lexically_normal().string() : canon.string();
@@ -99,17 +100,16 @@ class Reader {
       local.back().lines.push_back({std::move(line), loc});
     }
     if (!saw_keyword_line && main_file) diag_.error({file, 1}, "", "", "no keywords found: a keyword deck begins with *KEYWORD");
-    for (auto& b : local) {
-      const bool include = b.keyword == "INCLUDE";
-      out.push_back(std::move(b));
-      if (include) expand_include(out.back(), path, out);
+    for (const auto& b : local) {
+      sink_(b);
+      if (b.keyword == "INCLUDE") expand_include(b, path);
     }
     chain_.pop_back();
   }
 
  private:
   // *INCLUDE: one file name per card; a name ending in " +" continues on the next card.
-  void expand_include(const Block& b, const fs::path& including, std::vector<Block>& out) {
+  void expand_include(const Block& b, const fs::path& including) {
     std::string name;
     SourceLoc name_loc = b.loc;
     std::vector<std::pair<std::string, SourceLoc>> names;
@@ -128,10 +128,36 @@ class Reader {
     if (!name.empty()) names.emplace_back(std::move(name), name_loc);
     if (names.empty()) diag_.error(b.loc, "INCLUDE", "FILENAME", "no file name given");
     for (auto& [n, loc] : names) {
+      if (!substitute(n, loc)) continue;
       fs::path p(n);
       if (p.is_relative()) p = including.parent_path() / p;
-      read_file(p, loc, out);
+      read_file(p, loc);
     }
+  }
+
+  // "&NAME" in a file name: the parameter's value. False (reported) when one is not defined.
+  bool substitute(std::string& name, SourceLoc loc) {
+    std::string out;
+    for (std::size_t i = 0; i < name.size(); ++i) {
+      if (name[i] != '&') {
+        out += name[i];
+        continue;
+      }
+      std::size_t j = i + 1;
+      while (j < name.size() && std::isalnum(static_cast<unsigned char>(name[j]))) ++j;
+      const std::string param = name.substr(i + 1, j - i - 1);
+      const auto value = param.empty() || !lookup_ ? std::nullopt : lookup_(param);
+      if (!value) {
+        diag_.error(loc, "INCLUDE", "FILENAME",
+                    param.empty() ? "'&' in '" + name + "' names no parameter"
+                                  : "parameter '" + param + "' in '" + name + "' is not defined (before this line)");
+        return false;
+      }
+      out += *value;
+      i = j - 1;
+    }
+    name = out;
+    return true;
   }
 
   // "main.k:5 -> sub.k:7 -> missing.k": every *INCLUDE line that led to `path`.
@@ -144,6 +170,8 @@ class Reader {
 
   SourceFiles& files_;
   Diagnostics& diag_;
+  const BlockSink& sink_;
+  const IncludeNameLookup& lookup_;
   std::vector<IncludeFrame> chain_;
 };
 
@@ -153,8 +181,13 @@ void set_include_provider(IncludeProvider provider) { g_include_provider = provi
 
 std::vector<Block> read_blocks(const std::string& path, SourceFiles& files, Diagnostics& diag) {
   std::vector<Block> out;
-  Reader(files, diag).read_file(path, SourceLoc{}, out);
+  read_blocks(path, files, diag, [&](const Block& b) { out.push_back(b); }, nullptr);
   return out;
+}
+
+void read_blocks(const std::string& path, SourceFiles& files, Diagnostics& diag, const BlockSink& sink,
+                 const IncludeNameLookup& lookup) {
+  Reader(files, diag, sink, lookup).read_file(path, SourceLoc{});
 }
 
 }  // namespace crater::deck

@@ -5,6 +5,7 @@
 #include "deck/deck_file.hpp"
 #include "deck/fortran_number.hpp"
 #include "deck/keyword.hpp"
+#include "deck/number_text.hpp"
 #include "model/resolve.hpp"
 
 namespace crater::deck {
@@ -46,7 +47,6 @@ std::unique_ptr<DeckResult> read_deck(const std::string& path, const Overrides& 
   r->path = path;
   for (const auto& [name, value] : overrides) r->params.add_override(name, value);
 
-  const auto blocks = read_blocks(path, r->files, r->diag);
   const auto& registry = KeywordRegistry::instance();
 
   // Unknown keywords are gathered into one message, so a user sees at once everything a deck
@@ -57,14 +57,16 @@ std::unique_ptr<DeckResult> read_deck(const std::string& path, const Overrides& 
     int count = 0;
   };
   std::vector<Unknown> unknown;
-  for (const Block& b : blocks) {
+  // Each block is handled as it is read, so an *INCLUDE's file name sees the parameters
+  // defined above it.
+  const auto handle = [&](const Block& b) {
     auto match = registry.find(b.keyword);
     if (!match.spec) {
       note_refused_id(b, r->model);
       auto it = std::find_if(unknown.begin(), unknown.end(), [&](const Unknown& u) { return u.keyword == b.keyword; });
       if (it == unknown.end()) unknown.push_back({b.keyword, b.loc, 1});
       else ++it->count;
-      continue;
+      return;
     }
     // A lone '+' or '%' after the keyword switches its cards to LS-DYNA's long (20-column) or
     // i10 layout; reading them in standard columns would misread every field.
@@ -73,12 +75,20 @@ std::unique_ptr<DeckResult> read_deck(const std::string& path, const Overrides& 
                     std::string("the '") + b.trailing + "' format suffix (" +
                         (b.trailing == "+" ? "long, 20-column fields" : "i10 ids") +
                         ") is not built; write the cards in standard columns or with commas");
-      continue;
+      return;
     }
     KeywordContext ctx(b, *match.spec, match, r->model, r->params, r->diag, r->report, r->files);
     match.spec->handler(ctx);
     ctx.finish();
-  }
+  };
+  // A parameter in a file name as its value's text: a number as %.10g (the mesh cache's form).
+  const auto lookup = [&](const std::string& name) -> std::optional<std::string> {
+    const Parameter* p = r->params.find(name);
+    if (!p) return std::nullopt;
+    if (p->type == ParamType::Character) return p->text;
+    return g_text(p->value, 10);
+  };
+  read_blocks(path, r->files, r->diag, handle, lookup);
   if (!unknown.empty()) {
     std::string msg = std::to_string(unknown.size()) + " keyword" + (unknown.size() > 1 ? "s" : "") +
                       " that crater does not support:";

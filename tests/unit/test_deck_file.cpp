@@ -89,6 +89,29 @@ TEST(DeckFile, IncludeNameContinuedOnTheNextLine) {
   EXPECT_EQ(r->model.nodes.size(), 1u);
 }
 
+TEST(DeckFile, IncludeNameTakesParametersDefinedAboveIt) {
+  // "&NAME" in a file name is the parameter's value (a number as %.10g, --set overriding the
+  // deck's); the name ends at the first character that is no letter or digit.
+  TempDir dir;
+  dir.write("mesh_dx=2_n=3.k", "*NODE\n       1\n");
+  dir.write("mesh_dx=0.5_n=3.k", "*NODE\n       1\n       2\n");
+  const auto main = dir.write("main.k", "*KEYWORD\n*PARAMETER\nR DX       2.0\nI N        3\n*INCLUDE\nmesh_dx=&DX_n=&N.k\n*END\n");
+  auto r = read_deck(main);
+  EXPECT_EQ(r->diag.format_all(), "");
+  EXPECT_EQ(r->model.nodes.size(), 1u);
+  auto s = read_deck(main, {{"DX", "5e-1"}});
+  EXPECT_EQ(s->diag.format_all(), "");
+  EXPECT_EQ(s->model.nodes.size(), 2u);
+  // Used before it is defined: an error on the *INCLUDE line that names the parameter.
+  const auto early = dir.write("early.k", "*KEYWORD\n*INCLUDE\nmesh_dx=&DX_n=3.k\n*PARAMETER\nR DX 2.0\n*END\n");
+  auto e = read_deck(early);
+  const std::string m = e->diag.format_all();
+  EXPECT_NE(m.find("early.k:3: error: *INCLUDE: field FILENAME: parameter 'DX' in 'mesh_dx=&DX_n=3.k' is not "
+                   "defined (before this line)"),
+            std::string::npos)
+      << m;
+}
+
 TEST(DeckFile, MissingIncludeNamesTheChain) {
   TempDir dir;
   dir.write("a.k", "*KEYWORD\n*INCLUDE\nmissing.k\n");

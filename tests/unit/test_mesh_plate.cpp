@@ -246,6 +246,36 @@ TEST(MeshPlate, ACacheNameWithAWrongHashIsAnIncludeError) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "plate_dx=2_00000000.k"));
 }
 
+// Without the hash (as a deck spells a name from its *PARAMETERs): the name's parameters make
+// the file, its header's parameters say whether it is current, and a file crater did not write
+// is left as it is.
+TEST(MeshPlate, ACacheNameWithoutTheHashIsMadeFromItsParameters) {
+  const auto c = meshes::parse_cache_name("plate_size=100x100x10_core=20_hex=2_dx=2.k");
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->hash, "");
+  EXPECT_EQ(c->params.canonical(), params({{"size", "100x100x10"}, {"core", "20"}, {"hex", "2"}, {"dx", "2"}}).canonical());
+  EXPECT_FALSE(meshes::parse_cache_name("plate_thin.k"));  // no NAME=VALUE: a user's file name
+  test::TempDir dir;
+  const std::string name = "plate_size=100x100x10_core=20_hex=2_dx=2.k";
+  std::string error;
+  ASSERT_TRUE(meshes::provide_cached_mesh((dir.path() / name).string(), error)) << error;
+  EXPECT_EQ(error, "");
+  const std::string made = test::file_text(dir.path() / name);
+  EXPECT_NE(made.find("$ parameters: " + c->params.canonical()), std::string::npos);
+  const auto stamp = std::filesystem::last_write_time(dir.path() / name);
+  ASSERT_TRUE(meshes::provide_cached_mesh((dir.path() / name).string(), error));
+  EXPECT_EQ(std::filesystem::last_write_time(dir.path() / name), stamp);  // current: not made again
+  // Another header's parameters: made again. No crater header: the user's file, kept.
+  std::string other = made;
+  other.replace(other.find("dx=2;"), 5, "dx=1;");
+  dir.write(name, other);
+  ASSERT_TRUE(meshes::provide_cached_mesh((dir.path() / name).string(), error));
+  EXPECT_EQ(test::file_text(dir.path() / name), made);
+  dir.write(name, "*NODE\n       1\n");
+  EXPECT_FALSE(meshes::provide_cached_mesh((dir.path() / name).string(), error));
+  EXPECT_EQ(test::file_text(dir.path() / name), "*NODE\n       1\n");
+}
+
 TEST(MeshPlate, CommandLine) {
   test::TempDir dir;
   const auto help = test::run_crater("mesh plate --help");
