@@ -24,3 +24,6 @@ endfunction()
 crater_test_suite(unit unit)
 crater_test_suite(verification verification)
 crater_test_suite(validation validation)
+
+add_test(NAME ValidateThesisPageFromFixtures WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} COMMAND sh -c "scripts/validate-thesis --page-only --check --results tests/data/thesis_results --page tests/data/thesis_results/VALIDATION.expected.md && { test ! -d decks/thesis/results || scripts/validate-thesis --page-only --check; }")
+set_tests_properties(ValidateThesisPageFromFixtures PROPERTIES LABELS unit)
