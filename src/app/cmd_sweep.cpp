@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -206,6 +207,7 @@ int run(const std::vector<std::string>& args) {
     ok = run_all(plan, param.values(), rows, why);
   } else {
     ok = run_all(plan, {lo, hi}, rows, why);
+    std::set<double> attempted = {lo, hi};
     while (ok) {
       double b_lo = -INFINITY, b_hi = INFINITY;
       for (const auto& [v, r] : rows) {
@@ -227,6 +229,22 @@ int run(const std::vector<std::string>& args) {
         comments.push_back(line);
         break;
       }
+      // A run inside the bracket that failed leaves the bracket as it was, and the same
+      // velocities would come back: run each once per sweep, and say which failed.
+      std::string failed;
+      for (double v : next) {
+        const auto it = rows.find(v);
+        if (it != rows.end() && attempted.count(v) && !it->second.finished)
+          failed += (failed.empty() ? "" : ", ") + plan.name + " = " + deck::g_text(v, 10) + " (" +
+                    (it->second.termination.empty() ? "no result" : it->second.termination) + ")";
+      }
+      if (!failed.empty()) {
+        comments.push_back(std::string(line) + "; not narrowed further: " + failed + " failed");
+        why = "the bisection cannot go on: " + failed + " failed (see its crater.log)";
+        ok = false;
+        break;
+      }
+      attempted.insert(next.begin(), next.end());
       ok = run_all(plan, next, rows, why);
     }
   }
