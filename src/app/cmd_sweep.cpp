@@ -160,6 +160,7 @@ int run(const std::vector<std::string>& args) {
   if (plan.deck.empty()) return usage("which deck?");
   if (!fs::exists(plan.deck)) return usage("no deck '" + plan.deck + "'");
   if (param_text.empty()) return usage("--param NAME=LO:HI:STEP is required");
+  const std::string deck_as_given = plan.deck;  // the table names it so (a committed table names no machine's path)
   plan.deck = fs::absolute(plan.deck).string();
   analysis::SweepParam param;
   double lo = 0, hi = 0, resolution = 0;
@@ -202,7 +203,7 @@ int run(const std::vector<std::string>& args) {
   std::map<double, SweepRow> rows;
   std::string why;
   bool ok = true;
-  std::vector<std::string> comments = {"crater sweep of " + plan.deck + " over " + plan.name};
+  std::vector<std::string> comments = {"crater sweep of " + deck_as_given + " over " + plan.name};
   if (!bisect) {
     ok = run_all(plan, param.values(), rows, why);
   } else {
