@@ -19,6 +19,8 @@ R SPACING 2.0
 R FPC     0.042
 R DAGG    8.0
 R RHO     2.3e-6
+$ CSCM rate effects (IRATE: 1 on, as the thesis)
+I IRATE   1
 $ the plate (full size, Lx x Ly x T) and the side of its SPH core in the full plate
 C SIZE    500x500x50
 I CORE    108
@@ -72,7 +74,7 @@ $     HGID       IHQ        QM       IBQ        Q1        Q2
          2         0       0.0         0       1.5       1.0
 *MAT_CSCM_CONCRETE
 $      MID        RO     NPLOT     INCRE     IRATE     ERODE     RECOV   ITRETRC
-         1      &RHO         1       0.0         1       0.0       0.0         0
+         1      &RHO         1       0.0    &IRATE       0.0       0.0         0
 $     PRED
        0.0
 $      FPC      DAGG     UNITS

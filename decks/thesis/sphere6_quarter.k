@@ -17,6 +17,10 @@ R SPACING 2.0
 R FPC     0.042
 R DAGG    8.0
 R RHO     2.3e-6
+$ CSCM rate effects (IRATE: 1 on, as the thesis) and the projectile contact's penalty scale
+$ (SFS = SFM: 10, the thesis's)
+I IRATE   1
+R PSCALE  10.0
 $ the plate (full size, Lx x Ly x T) and the side of its SPH core in the full plate
 C SIZE    500x500x50
 I CORE    108
@@ -69,7 +73,7 @@ $     HGID       IHQ        QM       IBQ        Q1        Q2
          2         0       0.0         0       1.5       1.0
 *MAT_CSCM_CONCRETE
 $      MID        RO     NPLOT     INCRE     IRATE     ERODE     RECOV   ITRETRC
-         1      &RHO         1       0.0         1       0.0       0.0         0
+         1      &RHO         1       0.0    &IRATE       0.0       0.0         0
 $     PRED
        0.0
 $      FPC      DAGG     UNITS
@@ -100,7 +104,7 @@ $     SSID      MSID     SSTYP     MSTYP
 $       FS        FD        DC        VC       VDC    PENCHK        BT        DT
        0.0       0.0       0.0       0.0       0.0         0       0.0     1e+20
 $      SFS       SFM       SST       MST
-      10.0      10.0       0.0       0.0
+   &PSCALE   &PSCALE       0.0       0.0
 $     SOFT    SOFSCL    LCIDAB    MAXPAR     SBOPT     DEPTH     BSORT    FRCFRQ
          1       0.1         0     1.025         2         2         1         1
 *INCLUDE
