@@ -163,6 +163,19 @@ PenaltyContact::PenaltyContact(const model::Model& m, const model::ContactInterf
                                " is a face of no hexahedron, so SOFT 0 has no stiffness for it (K A^2 / V of its "
                                "element); use SOFT 1 or a master part");
     }
+    // Edges lying in an SPH symmetry plane: the body goes on in its mirror image there.
+    std::uint8_t sym_edges = 0;
+    for (const auto& plane : m.sph_symmetry_planes) {
+      const Vec3 pn = normalized(Vec3{plane.head[0] - plane.tail[0], plane.head[1] - plane.tail[1],
+                                      plane.head[2] - plane.tail[2]});
+      const Vec3 tail{plane.tail[0], plane.tail[1], plane.tail[2]};
+      const Vec3 corner[4] = {a, b, cc, d};
+      for (std::size_t j = 0; j < 4; ++j) {
+        const auto on = [&](const Vec3& x) { return std::abs(dot(pn, sub(x, tail))) <= 1e-6 * std::sqrt(area); };
+        if (on(corner[j]) && on(corner[(j + 1) % 4])) sym_edges = static_cast<std::uint8_t>(sym_edges | (1u << j));
+      }
+    }
+    seg_sym_edges_.push_back(sym_edges);
     seg_k0_.push_back(k0);
     seg_depth_.push_back(depth);
     seg_half_depth_.push_back(e != kNone ? half_depth : depth);
@@ -359,7 +372,14 @@ void PenaltyContact::contact_slave(const solver::State& s, std::size_t i, double
   mdt_[i] = mstar;
   const double pen = slave_offset_[i] + master_offset_ - bp.gap;
   if (!(pen > 0)) return release();
-  if (bp.feature != SegmentFeature::interior) {
+  // Off an edge that lies in a symmetry plane the segment goes on in its mirror image: that is
+  // no side of the body (a particle inside a quarter sphere by its cut face stays pushed out).
+  const std::uint8_t sym = seg_sym_edges_[b];
+  const int fi = bp.feature_index;
+  const bool mirrored =
+      (bp.feature == SegmentFeature::edge && fi >= 0 && (sym >> fi) & 1u) ||
+      (bp.feature == SegmentFeature::corner && fi >= 0 && (sym >> fi) & 1u && (sym >> ((fi + 3) % 4)) & 1u);
+  if (bp.feature != SegmentFeature::interior && !mirrored) {
     // Beside the segment: in contact only within the slave's own thickness of its edge.
     const double lateral = std::sqrt(std::max(0.0, bp.distance * bp.distance - bp.gap * bp.gap));
     if (lateral > slave_offset_[i] + 1e-9 * std::sqrt(seg_area_[b])) return release();

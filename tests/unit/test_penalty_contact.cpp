@@ -260,6 +260,14 @@ TEST(PenaltyContact, ARigidCutBodyDropsItsSymmetryFacesAndReleasesAtItsCentre) {
   EXPECT_LT(f[2], 0.0);
   EXPECT_NE(b->ic->messages().back().find("1 faces on SPH symmetry planes are no master segments"), std::string::npos)
       << b->ic->messages().back();
+  // Just across the plane (x = -0.05, as a particle next to its ghost may be) and 0.1 above the
+  // bottom: the closest point is on the bottom face's edge in the plane, which goes on in the
+  // mirror image, so the particle is still pushed down, not let go as beside an edge.
+  b->place(101, -0.05, 0.5, 0.1);
+  b->step(1e-4);
+  const Vec3 g = b->f(101);
+  EXPECT_EQ(g[0], 0.0);
+  EXPECT_LT(g[2], 0.0);
 }
 
 TEST(PenaltyContact, EnergyIsTheWorkTheForcesTookFromTheMotion) {
