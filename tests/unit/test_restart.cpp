@@ -81,6 +81,10 @@ TEST(Restart, ASignalStopsTheRunWithARestartThatContinues) {
           "-o", part.c_str(), "--set", "ENDT=0.4", static_cast<char*>(nullptr));
     _exit(127);
   }
+  // The handler is in place once the run has opened its crater.log (a loaded machine may take
+  // longer than any fixed wait to get there, and a signal before it kills the run outright).
+  for (int i = 0; i < 600 && !fs::exists(part / "crater.log"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGINT);
   int status = 0;
