@@ -56,16 +56,15 @@ std::vector<Vec3> rigid_part_centres(const model::Model& m, const solver::Setup&
     if (!(volume[part] > 0)) continue;
     centre[part] = mul(1.0 / volume[part], centre[part]);
     for (const auto& plane : m.sph_symmetry_planes) {
-      const Vec3 n = normalized(Vec3{plane.head[0] - plane.tail[0], plane.head[1] - plane.tail[1],
-                                     plane.head[2] - plane.tail[2]});
-      const Vec3 tail{plane.tail[0], plane.tail[1], plane.tail[2]};
       bool touches = false;
       for (std::size_t e = 0; e < m.hexes.size() && !touches; ++e) {
         if (static_cast<std::size_t>(m.hexes.part[e]) != part || m.hexes.part[e] == kNone) continue;
         for (std::size_t j = 0; j < 8 && !touches; ++j)
-          touches = std::abs(dot(n, sub(point(m.hexes.node[e][j]), tail))) <= 1e-6 * size[part];
+          touches = std::abs(plane.distance(point(m.hexes.node[e][j]))) <= 1e-6 * size[part];
       }
-      if (touches) centre[part] = sub(centre[part], mul(dot(n, sub(centre[part], tail)), n));
+      const Vec3 n = normalized(Vec3{plane.head[0] - plane.tail[0], plane.head[1] - plane.tail[1],
+                                     plane.head[2] - plane.tail[2]});
+      if (touches) centre[part] = sub(centre[part], mul(plane.distance(centre[part]), n));
     }
   }
   return centre;
@@ -126,6 +125,7 @@ PenaltyContact::PenaltyContact(const model::Model& m, const model::ContactInterf
     return {m.nodes.x[u], m.nodes.y[u], m.nodes.z[u]};
   };
   const std::vector<Vec3> rigid_centre = rigid_part_centres(m, setup);
+  std::vector<double> half_depths;  // 0.5 V / A of each segment's element (the reach in front of it)
   std::size_t rigid_segments = 0;
   double rigid_depth_min = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < c.master_segments.size(); ++k) {
@@ -166,19 +166,16 @@ PenaltyContact::PenaltyContact(const model::Model& m, const model::ContactInterf
     // Edges lying in an SPH symmetry plane: the body goes on in its mirror image there.
     std::uint8_t sym_edges = 0;
     for (const auto& plane : m.sph_symmetry_planes) {
-      const Vec3 pn = normalized(Vec3{plane.head[0] - plane.tail[0], plane.head[1] - plane.tail[1],
-                                      plane.head[2] - plane.tail[2]});
-      const Vec3 tail{plane.tail[0], plane.tail[1], plane.tail[2]};
       const Vec3 corner[4] = {a, b, cc, d};
       for (std::size_t j = 0; j < 4; ++j) {
-        const auto on = [&](const Vec3& x) { return std::abs(dot(pn, sub(x, tail))) <= 1e-6 * std::sqrt(area); };
+        const auto on = [&](const Vec3& x) { return std::abs(plane.distance(x)) <= 1e-6 * std::sqrt(area); };
         if (on(corner[j]) && on(corner[(j + 1) % 4])) sym_edges = static_cast<std::uint8_t>(sym_edges | (1u << j));
       }
     }
     seg_sym_edges_.push_back(sym_edges);
     seg_k0_.push_back(k0);
     seg_depth_.push_back(depth);
-    seg_half_depth_.push_back(e != kNone ? half_depth : depth);
+    half_depths.push_back(half_depth);
     seg_area_.push_back(area);
     max_depth = std::max(max_depth, depth);
     area_sum += area;
@@ -188,7 +185,7 @@ PenaltyContact::PenaltyContact(const model::Model& m, const model::ContactInterf
   // half depth (so a slave about to touch already bounds the step); behind it, down to the
   // release depth.
   for (std::size_t k = 0; k < seg_depth_.size(); ++k) {
-    seg_front_.push_back(std::max(max_offset + master_offset_, std::min(seg_depth_[k], seg_half_depth_[k])));
+    seg_front_.push_back(std::max(max_offset + master_offset_, half_depths[k]));
     seg_reach_.push_back(std::max(seg_front_[k], seg_depth_[k]));
   }
   const double mean_edge = seg_area_.empty() ? 0.0 : std::sqrt(area_sum / static_cast<double>(seg_area_.size()));

@@ -79,7 +79,7 @@ class PenaltyContact final : public Interface {
   std::vector<double> seg_k0_, seg_depth_, seg_area_;
   // Reach of each segment: in front of it (seg_front_) and overall (seg_reach_, down to the
   // release depth behind it); a slave farther than these cannot touch it.
-  std::vector<double> seg_half_depth_, seg_front_, seg_reach_;
+  std::vector<double> seg_front_, seg_reach_;
   std::vector<std::uint8_t> seg_sym_edges_;  // bit k: edge k (nodes k, k+1) lies in an SPH symmetry plane
   std::vector<double> plane_;  // 5 per segment, this step: unit normal, n . centroid, twice the warp
   double reach_ = 0;   // a slave farther than this from every segment cannot touch one

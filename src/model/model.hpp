@@ -3,6 +3,7 @@
 // all reach. Entities keep their deck ids (for messages and output) and, after resolve(),
 // dense internal indices for everything they refer to.
 #include <array>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
@@ -106,6 +107,14 @@ struct Box {  // *DEFINE_BOX
 struct SphSymmetryPlane {
   std::array<double, 3> tail{}, head{};
   SourceLoc loc;
+  // Signed distance of x from the plane, positive on the body's side (0 for a plane with no
+  // normal, which the reader refuses).
+  double distance(const std::array<double, 3>& x) const {
+    double len = 0, d = 0;
+    for (std::size_t k = 0; k < 3; ++k) len += (head[k] - tail[k]) * (head[k] - tail[k]);
+    for (std::size_t k = 0; k < 3; ++k) d += (x[k] - tail[k]) * (head[k] - tail[k]);
+    return len > 0 ? d / std::sqrt(len) : 0.0;
+  }
 };
 
 struct SectionSolid {

@@ -40,23 +40,14 @@ std::string id_str(DeckId id) { return std::to_string(id); }
 
 // Whether every node of the face lies on the plane, to 1e-6 of the face's size.
 bool on_plane(const Model& m, const Face& f, const SphSymmetryPlane& p) {
-  std::array<double, 3> n{};
-  double len = 0;
-  for (std::size_t d = 0; d < 3; ++d) n[d] = p.head[d] - p.tail[d], len += n[d] * n[d];
-  len = std::sqrt(len);
-  if (!(len > 0)) return false;
-  const auto coord = [&](Index v, std::size_t d) {
+  const auto point = [&](Index v) -> std::array<double, 3> {
     const auto u = static_cast<std::size_t>(v);
-    return d == 0 ? m.nodes.x[u] : d == 1 ? m.nodes.y[u] : m.nodes.z[u];
+    return {m.nodes.x[u], m.nodes.y[u], m.nodes.z[u]};
   };
+  const auto a = point(f[0]), c = point(f[2]);
   double size = 0;
-  for (std::size_t d = 0; d < 3; ++d) size = std::max(size, std::abs(coord(f[0], d) - coord(f[2], d)));
-  for (Index v : f) {
-    double dist = 0;
-    for (std::size_t d = 0; d < 3; ++d) dist += (coord(v, d) - p.tail[d]) * n[d] / len;
-    if (std::abs(dist) > 1e-6 * size) return false;
-  }
-  return true;
+  for (std::size_t d = 0; d < 3; ++d) size = std::max(size, std::abs(a[d] - c[d]));
+  return std::all_of(f.begin(), f.end(), [&](Index v) { return std::abs(p.distance(point(v))) <= 1e-6 * size; });
 }
 
 class ContactResolver {

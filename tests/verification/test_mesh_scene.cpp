@@ -30,7 +30,8 @@ TEST(MeshScene, GeneratedQuarterPlateAndRigidSphereRun100CyclesWithoutAWarning) 
   EXPECT_NE(result.find("\"cycles\": 100,"), std::string::npos) << result;
   // The energy ratio (glstat's definition) stays within 2 % over the first contact. The
   // renormalised form (FORM 1, the thesis's) does not conserve energy exactly: this scene
-  // gains 1.2 % in 100 cycles with it and 0.2 % with FORM 0.
+  // gains 1.2 % in 100 cycles with it, and about 0.3 % with FORM 0 (1.0017 at 0.006 ms, 1.0039
+  // at 0.012 ms).
   const auto at = result.find("\"energy_ratio\": ");
   ASSERT_NE(at, std::string::npos);
   const double ratio = std::stod(result.substr(at + 16));
