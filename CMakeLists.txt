@@ -34,6 +34,10 @@ endif()
 if(CRATER_NATIVE)
   add_compile_options(-march=native)
 endif()
+# crater never reads errno after a math call; without this GCC keeps a branch to libm beside
+# every sqrt for errno's sake, and a loop holding one does not vectorise (fem/hex8_lanes.hpp).
+# Results are the same bits: IEEE square roots are exact roundings either way.
+add_compile_options(-fno-math-errno)
 
 # Keywords, materials and elements register themselves from their own files (static
 # registrars), so the core is an OBJECT library: every object reaches every executable and

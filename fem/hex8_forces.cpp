@@ -1,8 +1,9 @@
 #include "fem/hex8_forces.hpp"
 
+#include <algorithm>
 #include <cmath>
 
-#include "fem/hex8_kinematics.hpp"
+#include "fem/hex8_packet.hpp"
 
 namespace crater::fem {
 
@@ -14,154 +15,178 @@ double hourglass_stiffness(double qm, double plane_wave_modulus, double volume, 
   return qm * plane_wave_modulus * volume * bb / 3;
 }
 
+namespace {
+
+// Zero force, no step, no work: a lane that exerts nothing (eroded, rigid, inverted).
+void idle(solver::Hexes& h, std::size_t e) {
+  double* f = &h.force[24 * e];
+  for (int k = 0; k < 24; ++k) f[k] = 0;
+  h.dt[e] = INFINITY;
+  h.de_internal[e] = 0;
+  h.de_hourglass[e] = 0;
+}
+
+// Lane p of q from element e: the stress update, bulk viscosity, hourglass force, energies
+// and the stable step; leaves q.t and q.hf for the packet's forces. The lane's kinematics
+// and hourglass velocities are set.
+void material_point(const solver::PartSetup& part, solver::Hexes& h, std::size_t e, HexPacket& q, int p, double dt,
+                    double dt_avg) {
+  double l[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) l[i][j] = q.l[i][j][p];
+  const double volume = q.volume[p];
+  materials::PointInput in;
+  const double trd = materials::fill_rates(l, part.uses_rate, in);
+  in.dt = dt;
+  in.density = h.mass[e] / volume;
+  const double length = q.max_face_area[p] > 0 ? volume / q.max_face_area[p] : 0.0;  // one_point_length
+  const double lq = std::cbrt(volume);  // V^(1/3): the viscosity length; its square scales the hourglass
+  // Fracture-energy regularisation takes the cube root of the volume (MAT_159's element length).
+  in.length = lq;
+  // Material: rotate (Jaumann, once, here), then the model's increment.
+  double* sig = &h.stress[6 * e];
+  materials::jaumann_rotate(sig, in.w, dt);
+  double old[6];
+  for (int k = 0; k < 6; ++k) old[k] = sig[k];
+  materials::PointState ps{{sig[0], sig[1], sig[2], sig[3], sig[4], sig[5]}, h.plastic_strain[e],
+                           h.history.data() + h.history_offset[e]};
+  materials::PointResult res;
+  if (dt > 0) {
+    part.material->update(in, ps, res);
+    for (int k = 0; k < 6; ++k) sig[k] = ps.stress[k];
+    h.plastic_strain[e] = ps.plastic_strain;
+  } else {
+    res.sound_speed = std::sqrt(part.material->plane_wave_modulus() / in.density);
+  }
+  h.failed[e] = res.failed ? 1 : 0;
+  const double cs = res.sound_speed;
+  // Bulk viscosity (LS-DYNA): q = rho l (Q1 l trD^2 - Q2 c trD) in compression, l = V^(1/3).
+  double qv = 0;
+  if (trd < 0) qv = in.density * lq * (part.q1 * lq * trd * trd - part.q2 * cs * trd);
+  // The forces act with (sigma - q I); the work over the step uses the midpoint stress.
+  for (int k = 0; k < 6; ++k) q.t[k][p] = sig[k];
+  for (int k = 0; k < 3; ++k) q.t[k][p] -= qv;
+  h.de_internal[e] = materials::midpoint_stress_power(old, sig, in.d, qv) * volume * dt;
+  // The viscosity's work heats the point's own energy too (an EOS's E), per reference volume.
+  if (qv != 0 && dt > 0)
+    part.material->add_heat(h.history.data() + h.history_offset[e], -qv * trd * dt * volume / h.volume0[e]);
+  // Hourglass control.
+  double* stored_f = &h.hg_force[12 * e];
+  double* stored_v = &h.hg_velocity[12 * e];
+  double hg_work = 0;
+  if (part.ihq >= 4) {
+    double bb = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int a = 0; a < 8; ++a) bb += q.b[i][a][p] * q.b[i][a][p];
+    const double kh = hourglass_stiffness(part.qm, part.material->plane_wave_modulus(), volume, bb);
+    for (int m = 0; m < 4; ++m)
+      for (int i = 0; i < 3; ++i) {
+        const double hv = q.hv[m][i][p], before = stored_f[3 * m + i];
+        stored_f[3 * m + i] += kh * hv * dt;
+        q.hf[m][i][p] = stored_f[3 * m + i];
+        // The spring's energy over the step: the mean force times the displacement (exact).
+        hg_work += 0.5 * (before + q.hf[m][i][p]) * hv * dt;
+      }
+  } else {
+    // The viscous force of the last pass acted from half a step before it to half a step
+    // after: its work uses the mean of the hourglass velocities either side, over dt_avg.
+    const double ah = hourglass_viscous_coefficient(part.qm, in.density, cs, lq * lq);
+    for (int m = 0; m < 4; ++m)
+      for (int i = 0; i < 3; ++i) {
+        const int k = 3 * m + i;
+        const double hv = q.hv[m][i][p];
+        hg_work += stored_f[k] * 0.5 * (stored_v[k] + hv) * dt_avg;
+        q.hf[m][i][p] = ah * hv;
+        stored_f[k] = q.hf[m][i][p];
+      }
+  }
+  for (int m = 0; m < 4; ++m)
+    for (int i = 0; i < 3; ++i) stored_v[3 * m + i] = q.hv[m][i][p];
+  h.de_hourglass[e] = hg_work;
+  h.internal_energy[e] += h.de_internal[e];
+  h.hourglass_energy[e] += hg_work;
+  // Stable time step with bulk viscosity (LS-DYNA): L / (Q + sqrt(Q^2 + c^2)),
+  // Q = Q2 c + Q1 L |trD| in compression, 0 otherwise.
+  const double qq = trd < 0 ? part.q2 * cs + part.q1 * length * std::fabs(trd) : 0.0;
+  h.dt[e] = qq > 0 ? length / (qq + std::sqrt(qq * qq + cs * cs)) : length / cs;
+  if (h.dt[e] < part.erosion_dt) h.failed[e] = 1;  // *MAT_ADD_EROSION DTMIN
+  h.volume[e] = volume;
+}
+
+}  // namespace
+
 HexPassReport hex_element_pass(const std::vector<solver::PartSetup>& parts, solver::State& s, double dt, double dt_avg) {
   auto& h = s.hexes;
   const auto& nd = s.nodes;
   HexPassReport report;
   const long n = static_cast<long>(h.n);
+  const long packets = (n + kLanes - 1) / kLanes;
   long inverted = -1;
+  // Packets are fixed runs of kLanes elements in internal order, whatever the thread count.
 #pragma omp parallel for schedule(static) reduction(max : inverted)
-  for (long e = 0; e < n; ++e) {
-    const auto ue = static_cast<std::size_t>(e);
-    h.de_internal[ue] = 0;
-    h.de_hourglass[ue] = 0;
-    double* f = &h.force[24 * ue];
-    // Eroded elements and a rigid body's elements exert no force and set no step.
-    if (h.eroded[ue] || parts[static_cast<std::size_t>(h.part[ue])].rigid) {
-      for (int k = 0; k < 24; ++k) f[k] = 0;
-      h.dt[ue] = INFINITY;
+  for (long k = 0; k < packets; ++k) {
+    const long first = k * kLanes;
+    const int count = static_cast<int>(std::min<long>(kLanes, n - first));
+    std::size_t el[kLanes];
+    bool live[kLanes] = {};
+    bool any = false, projected = false;
+    for (int p = 0; p < kLanes; ++p) {
+      // A short last packet repeats its last element in the spare lanes (computed, not kept).
+      el[p] = static_cast<std::size_t>(first + std::min(p, count - 1));
+      if (p >= count) continue;
+      const auto& part = parts[static_cast<std::size_t>(h.part[el[p]])];
+      // Eroded elements and a rigid body's elements exert no force and set no step.
+      live[p] = !h.eroded[el[p]] && !part.rigid;
+      any = any || live[p];
+      projected = projected || (live[p] && part.ihq >= 2);
+    }
+    if (!any) {
+      for (int p = 0; p < count; ++p) idle(h, el[p]);
       continue;
     }
-    const auto& part = parts[static_cast<std::size_t>(h.part[ue])];
     // Gather.
-    double x[3][8], v[3][8];
-    const std::int32_t* c = &h.conn[8 * ue];
-    for (int a = 0; a < 8; ++a) {
-      const auto i = static_cast<std::size_t>(c[a]);
-      x[0][a] = nd.x[i];
-      x[1][a] = nd.y[i];
-      x[2][a] = nd.z[i];
-      v[0][a] = nd.vx[i];
-      v[1][a] = nd.vy[i];
-      v[2][a] = nd.vz[i];
+    HexPacket q;
+    for (int p = 0; p < kLanes; ++p) {
+      const std::int32_t* c = &h.conn[8 * el[p]];
+      for (int a = 0; a < 8; ++a) {
+        const auto i = static_cast<std::size_t>(c[a]);
+        q.x[0][a][p] = nd.x[i];
+        q.x[1][a][p] = nd.y[i];
+        q.x[2][a][p] = nd.z[i];
+        q.v[0][a][p] = nd.vx[i];
+        q.v[1][a][p] = nd.vy[i];
+        q.v[2][a][p] = nd.vz[i];
+      }
     }
     // Kinematics.
-    HexKinematics k;
-    const bool projected = part.ihq >= 2;
-    hex_kinematics(x, k, projected);
-    if (!(k.volume > 0)) {
-      inverted = std::max(inverted, e);
-      for (int q = 0; q < 24; ++q) f[q] = 0;
-      h.dt[ue] = INFINITY;
-      continue;
-    }
-    double l[3][3];  // velocity gradient l[i][j] = dv_i/dx_j
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        double acc = 0;
-        for (int a = 0; a < 8; ++a) acc += v[i][a] * k.b[j][a];
-        l[i][j] = acc;
+    packet_kinematics(q, projected);
+    if (projected)
+      for (int p = 0; p < kLanes; ++p)
+        if (parts[static_cast<std::size_t>(h.part[el[p]])].ihq < 2) use_base_vectors(q, p);
+    packet_hourglass_velocities(q, projected);
+    // Material, point by point.
+    for (int p = 0; p < count; ++p) {
+      const std::size_t e = el[p];
+      if (live[p] && !(q.volume[p] > 0)) {
+        inverted = std::max(inverted, static_cast<long>(e));
+        live[p] = false;
       }
-    materials::PointInput in;
-    const double trd = materials::fill_rates(l, part.uses_rate, in);
-    in.dt = dt;
-    in.density = h.mass[ue] / k.volume;
-    const double length = one_point_length(k);  // the time step's length
-    const double lq = std::cbrt(k.volume);  // V^(1/3): the viscosity length; its square scales the hourglass
-    // Fracture-energy regularisation takes the cube root of the volume (MAT_159's element length).
-    in.length = lq;
-    // Material: rotate (Jaumann, once, here), then the model's increment.
-    double* sig = &h.stress[6 * ue];
-    materials::jaumann_rotate(sig, in.w, dt);
-    double old[6];
-    for (int q = 0; q < 6; ++q) old[q] = sig[q];
-    materials::PointState ps{{sig[0], sig[1], sig[2], sig[3], sig[4], sig[5]}, h.plastic_strain[ue],
-                             h.history.data() + h.history_offset[ue]};
-    materials::PointResult res;
-    if (dt > 0) {
-      part.material->update(in, ps, res);
-      for (int q = 0; q < 6; ++q) sig[q] = ps.stress[q];
-      h.plastic_strain[ue] = ps.plastic_strain;
-    } else {
-      res.sound_speed = std::sqrt(part.material->plane_wave_modulus() / in.density);
-    }
-    h.failed[ue] = res.failed ? 1 : 0;
-    const double cs = res.sound_speed;
-    // Bulk viscosity (LS-DYNA): q = rho l (Q1 l trD^2 - Q2 c trD) in compression, l = V^(1/3).
-    double qv = 0;
-    if (trd < 0) qv = in.density * lq * (part.q1 * lq * trd * trd - part.q2 * cs * trd);
-    // Internal forces from (sigma - q I), and the work they did over the step (midpoint stress).
-    double t[6];
-    for (int q = 0; q < 6; ++q) t[q] = sig[q];
-    t[0] -= qv;
-    t[1] -= qv;
-    t[2] -= qv;
-    for (int a = 0; a < 8; ++a) {
-      const double bx = k.b[0][a], by = k.b[1][a], bz = k.b[2][a];
-      f[3 * a + 0] = -k.volume * (t[0] * bx + t[3] * by + t[5] * bz);
-      f[3 * a + 1] = -k.volume * (t[3] * bx + t[1] * by + t[4] * bz);
-      f[3 * a + 2] = -k.volume * (t[5] * bx + t[4] * by + t[2] * bz);
-    }
-    h.de_internal[ue] = materials::midpoint_stress_power(old, sig, in.d, qv) * k.volume * dt;
-    // The viscosity's work heats the point's own energy too (an EOS's E), per reference volume.
-    if (qv != 0 && dt > 0)
-      part.material->add_heat(h.history.data() + h.history_offset[ue], -qv * trd * dt * k.volume / h.volume0[ue]);
-    // Hourglass control.
-    // The shape vectors the form projects on, chosen once (not inside the loops, which then vectorise).
-    const double(*shape)[8] = projected ? k.gamma : kHourglassBase;
-    double hv[4][3];  // hourglass velocities per mode and direction
-    for (int m = 0; m < 4; ++m)
-      for (int i = 0; i < 3; ++i) {
-        double acc = 0;
-        for (int a = 0; a < 8; ++a) acc += v[i][a] * shape[m][a];
-        hv[m][i] = acc;
+      if (!live[p]) {
+        idle(h, e);
+        clear_lane(q, p);
+        continue;
       }
-    double hf[4][3];  // generalised hourglass forces
-    double* stored_f = &h.hg_force[12 * ue];
-    double* stored_v = &h.hg_velocity[12 * ue];
-    double hg_work = 0;
-    if (part.ihq >= 4) {
-      double bb = 0;
-      for (int i = 0; i < 3; ++i)
-        for (int a = 0; a < 8; ++a) bb += k.b[i][a] * k.b[i][a];
-      const double kh = hourglass_stiffness(part.qm, part.material->plane_wave_modulus(), k.volume, bb);
-      for (int m = 0; m < 4; ++m)
-        for (int i = 0; i < 3; ++i) {
-          const double before = stored_f[3 * m + i];
-          stored_f[3 * m + i] += kh * hv[m][i] * dt;
-          hf[m][i] = stored_f[3 * m + i];
-          // The spring's energy over the step: the mean force times the displacement (exact).
-          hg_work += 0.5 * (before + hf[m][i]) * hv[m][i] * dt;
-        }
-    } else {
-      // The viscous force of the last pass acted from half a step before it to half a step
-      // after: its work uses the mean of the hourglass velocities either side, over dt_avg.
-      const double ah = hourglass_viscous_coefficient(part.qm, in.density, cs, lq * lq);
-      for (int m = 0; m < 4; ++m)
-        for (int i = 0; i < 3; ++i) {
-          const int q = 3 * m + i;
-          hg_work += stored_f[q] * 0.5 * (stored_v[q] + hv[m][i]) * dt_avg;
-          hf[m][i] = ah * hv[m][i];
-          stored_f[q] = hf[m][i];
-        }
+      material_point(parts[static_cast<std::size_t>(h.part[e])], h, e, q, p, dt, dt_avg);
     }
-    for (int m = 0; m < 4; ++m)
-      for (int i = 0; i < 3; ++i) stored_v[3 * m + i] = hv[m][i];
-    for (int a = 0; a < 8; ++a)
-      for (int i = 0; i < 3; ++i) {
-        double fa = 0;
-        for (int m = 0; m < 4; ++m) fa += hf[m][i] * shape[m][a];
-        f[3 * a + i] -= fa;
-      }
-    h.de_hourglass[ue] = hg_work;
-    h.internal_energy[ue] += h.de_internal[ue];
-    h.hourglass_energy[ue] += hg_work;
-    // Stable time step with bulk viscosity (LS-DYNA): L / (Q + sqrt(Q^2 + c^2)),
-    // Q = Q2 c + Q1 L |trD| in compression, 0 otherwise.
-    const double qq = trd < 0 ? part.q2 * cs + part.q1 * length * std::fabs(trd) : 0.0;
-    h.dt[ue] = qq > 0 ? length / (qq + std::sqrt(qq * qq + cs * cs)) : length / cs;
-    if (h.dt[ue] < part.erosion_dt) h.failed[ue] = 1;  // *MAT_ADD_EROSION DTMIN
-    h.volume[ue] = k.volume;
+    for (int p = count; p < kLanes; ++p) clear_lane(q, p);
+    // Forces, and scatter into the element's own slots (assembly gathers them in node order).
+    packet_forces(q, projected);
+    for (int p = 0; p < count; ++p) {
+      if (!live[p]) continue;
+      double* f = &h.force[24 * el[p]];
+      for (int a = 0; a < 8; ++a)
+        for (int i = 0; i < 3; ++i) f[3 * a + i] = q.f[a][i][p];
+    }
   }
   report.inverted = inverted;
   return report;
