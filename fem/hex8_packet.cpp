@@ -4,7 +4,13 @@
 
 namespace crater::fem {
 
-void packet_kinematics(HexPacket& q, bool gamma) {
+// Each kernel also in an AVX2 version, chosen at load time on a CPU that has it: a packet is
+// one register of four doubles there, two SSE2 registers elsewhere. Without FMA (which AVX2
+// does not imply) every lane does the same IEEE operations either way: the same bits on any
+// x86-64, so a run and its restart may land on different machines.
+#define CRATER_PACKET_KERNEL [[gnu::target_clones("avx2", "default")]]
+
+CRATER_PACKET_KERNEL void packet_kinematics(HexPacket& q, bool gamma) {
   if (gamma)
     lanes::kinematics<kLanes, true>(&q.x[0][0][0], kHourglassBase, &q.b[0][0][0], &q.shape[0][0][0], q.volume,
                                     q.max_face_area);
@@ -14,12 +20,12 @@ void packet_kinematics(HexPacket& q, bool gamma) {
   lanes::velocity_gradient<kLanes>(&q.v[0][0][0], &q.b[0][0][0], &q.l[0][0][0]);
 }
 
-void packet_hourglass_velocities(HexPacket& q, bool gamma) {
+CRATER_PACKET_KERNEL void packet_hourglass_velocities(HexPacket& q, bool gamma) {
   if (gamma) lanes::hourglass_velocities<kLanes, false>(&q.v[0][0][0], &q.shape[0][0][0], &q.hv[0][0][0]);
   else lanes::hourglass_velocities<kLanes, true>(&q.v[0][0][0], &kHourglassBase[0][0], &q.hv[0][0][0]);
 }
 
-void packet_forces(HexPacket& q, bool gamma) {
+CRATER_PACKET_KERNEL void packet_forces(HexPacket& q, bool gamma) {
   if (gamma)
     lanes::nodal_forces<kLanes, false>(q.volume, &q.t[0][0], &q.b[0][0][0], &q.hf[0][0][0], &q.shape[0][0][0],
                                        &q.f[0][0][0]);

@@ -1,4 +1,4 @@
-// `crater bench hex [--elements N] [--cycles K]`: speed of the hexahedron element loop
+// `crater bench hex [--elements N] [--cycles K] [--repeat R]`: speed of the hexahedron element loop
 // (kinematics, material, hourglass, assembly) on an elastic block, for 1 and 2 threads and
 // for deck order against METIS order. A benchmark, not a test: it prints figures.
 #include <omp.h>
@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "app/bench_contact.hpp"
 #include "app/bench_decks.hpp"
@@ -64,21 +65,22 @@ int run(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "contact") return bench_contact(args);
   if (!args.empty() && args[0] == "material") return bench_material(args);
   if (args.empty() || (args[0] != "hex" && args[0] != "io")) {
-    std::fprintf(stderr, "usage: crater bench hex|io [--elements N] [--cycles K] | sph [--particles N] [--cycles K] [--threads T] | contact [--slaves N] [--faces F] [--cycles K] [--threads T] | material [--elements N] [--particles N] [--cycles K]\n");
+    std::fprintf(stderr, "usage: crater bench hex|io [--elements N] [--cycles K] [--repeat R] | sph [--particles N] [--cycles K] [--threads T] | contact [--slaves N] [--faces F] [--cycles K] [--threads T] | material [--elements N] [--particles N] [--cycles K]\n");
     return kExitUsage;
   }
   long elements = 100000;
-  int cycles = 100;
+  int cycles = 100, repeat = 3;
   for (std::size_t i = 1; i + 1 < args.size(); i += 2) {
     if (args[i] == "--elements") elements = std::atol(args[i + 1].c_str());
     else if (args[i] == "--cycles") cycles = std::atoi(args[i + 1].c_str());
+    else if (args[i] == "--repeat") repeat = std::atoi(args[i + 1].c_str());
     else {
       std::fprintf(stderr, "crater bench hex: unknown option '%s'\n", args[i].c_str());
       return kExitUsage;
     }
   }
-  if (elements < 1 || cycles < 1) {
-    std::fprintf(stderr, "crater bench hex: --elements and --cycles need positive integers\n");
+  if (elements < 1 || cycles < 1 || repeat < 1) {
+    std::fprintf(stderr, "crater bench hex: --elements, --cycles and --repeat need positive integers\n");
     return kExitUsage;
   }
   const int n = std::max(1, static_cast<int>(std::lround(std::cbrt(static_cast<double>(elements)))));
@@ -86,18 +88,25 @@ int run(const std::vector<std::string>& args) {
   if (!deck) return kExitDeckError;
   if (args[0] == "io") return bench_io(*deck, 5);
   const long ne = static_cast<long>(deck->model.hexes.size());
-  std::printf("bench hex: %ld elastic hexahedra (%d^3, ids shuffled), %d cycles, IHQ 1\n", ne, n, cycles);
+  std::printf("bench hex: %ld elastic hexahedra (%d^3, ids shuffled), %d cycles, IHQ 1, best and median of %d\n", ne, n,
+              cycles, repeat);
   for (int threads : {1, 2}) {
     for (auto order : {solver::OrderKind::Deck, solver::OrderKind::Metis}) {
       omp_set_num_threads(threads);
-      solver::State s;
-      solver::ExplicitSolver solver(deck->model, s, order);
-      Quiet q;
-      solver.run(q);
-      const double t = solver.times().elements + solver.times().assembly;
-      const double rate = static_cast<double>(ne) * static_cast<double>(s.cycle) / t / threads;
-      std::printf("bench hex threads=%d order=%s element-cycles/s/core=%.4g\n", threads,
-                  order == solver::OrderKind::Deck ? "deck" : "metis", rate);
+      // A shared machine's neighbours slow some repetitions down and none up: the best is the
+      // code's speed, the median what a run meets.
+      std::vector<double> rates;
+      for (int r = 0; r < repeat; ++r) {
+        solver::State s;
+        solver::ExplicitSolver solver(deck->model, s, order);
+        Quiet q;
+        solver.run(q);
+        const double t = solver.times().elements + solver.times().assembly;
+        rates.push_back(static_cast<double>(ne) * static_cast<double>(s.cycle) / t / threads);
+      }
+      std::sort(rates.begin(), rates.end());
+      std::printf("bench hex threads=%d order=%s element-cycles/s/core=%.4g median=%.4g\n", threads,
+                  order == solver::OrderKind::Deck ? "deck" : "metis", rates.back(), rates[rates.size() / 2]);
     }
   }
   return kExitOk;
@@ -108,6 +117,6 @@ int run(const std::vector<std::string>& args) {
 CRATER_COMMAND("bench",
                "measure speed: `bench hex` times the hexahedron element loop, `bench sph` the SPH step, `bench contact` penalty contact against the SPH pass, `bench material` "
                "Johnson-Cook with an EOS against elastic steel, `bench io` the state writers",
-               "bench hex|io [--elements N] [--cycles K] | sph [--particles N] [--cycles K] [--threads T] | contact [--slaves N] [--faces F] [--cycles K] [--threads T] | material [--elements N] [--particles N] [--cycles K]", run)
+               "bench hex|io [--elements N] [--cycles K] [--repeat R] | sph [--particles N] [--cycles K] [--threads T] | contact [--slaves N] [--faces F] [--cycles K] [--threads T] | material [--elements N] [--particles N] [--cycles K]", run)
 
 }  // namespace crater::app
