@@ -1,7 +1,8 @@
 // The packet kernels (fem/hex8_packet.hpp) against the one-element reference path: each
 // lane of a packet of four distorted hexahedra must give what hex_kinematics and plain sums
 // give for that element alone. Without FMA the expressions and their order are the same, so
-// the bits are; with FMA (-march=native) contraction may differ between the vector and the
+// the bits are (on a CPU with AVX2 the packet runs the AVX2 clone of its kernels, and the
+// reference the baseline SSE2 code: this also checks that the two agree); with FMA (-march=native) contraction may differ between the vector and the
 // scalar code, and the bound is a few roundings of the largest term.
 #include <gtest/gtest.h>
 
