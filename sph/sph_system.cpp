@@ -40,11 +40,18 @@ bool invert(const double m[3][3], double* out) {
 
 constexpr double kIdentity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
+// The pair loops also in an AVX2 version, chosen at load time where the CPU has it (as the
+// hexahedron's packet kernels): VEX encoding and wider registers for the few operations the
+// compiler pairs, about 7 % on the bench cube. Without FMA the operations are the same IEEE
+// ones: the same bits on any x86-64.
+#define CRATER_PAIR_LOOP [[gnu::target_clones("avx2", "default")]]
+
 // The neighbour sums of the velocity gradient, sum_j m_j (v_j - v_i) (x) g, and of the
 // renormalisation moment, sum_j m_j (x_j - x_i) (x) g (both still to be divided by rho_i), with
 // the form's choices as template arguments so that the pair loop carries no branch on them.
 template <bool kRenorm, bool kOwn, bool kSeparate>
-void gradient_sums(const Points& pts, const NeighbourList& list, const double* IH, std::size_t i, GradientSums& out) {
+CRATER_PAIR_LOOP void gradient_sums(const Points& pts, const NeighbourList& list, const double* IH, std::size_t i,
+                                    GradientSums& out) {
   const auto [X, Y, Z, VX, VY, VZ, H, MS, C, R, A, P] = view(pts);
   const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
   double l00 = 0, l01 = 0, l02 = 0, l10 = 0, l11 = 0, l12 = 0, l20 = 0, l21 = 0, l22 = 0;
@@ -79,8 +86,8 @@ void gradient_sums(const Points& pts, const NeighbourList& list, const double* I
 // tensor multiplies afterwards), the neighbours' stress terms sum_j m_j f_j T_j . x_ij and the
 // viscous force, with the viscous heating; the form's choices are template arguments.
 template <bool kOwn, bool kSeparate, bool kFull>
-void momentum_sums(const Points& pts, const NeighbourList& list, const double* IH, const double* T,
-                   const SphPartSetup* parts, std::size_t i, MomentumSums& out) {
+CRATER_PAIR_LOOP void momentum_sums(const Points& pts, const NeighbourList& list, const double* IH, const double* T,
+                                    const SphPartSetup* parts, std::size_t i, MomentumSums& out) {
   const auto [X, Y, Z, VX, VY, VZ, H, MS, C, R, A, P] = view(pts);
   const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
   const SphPartSetup& pi = parts[P[i]];
@@ -138,6 +145,8 @@ void momentum_sums(const Points& pts, const NeighbourList& list, const double* I
   }
   out = {{own_x, own_y, own_z}, {fx, fy, fz}, heat};
 }
+
+#undef CRATER_PAIR_LOOP
 
 }  // namespace
 
