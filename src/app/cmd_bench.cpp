@@ -105,8 +105,10 @@ int run(const std::vector<std::string>& args) {
         rates.push_back(static_cast<double>(ne) * static_cast<double>(s.cycle) / t / threads);
       }
       std::sort(rates.begin(), rates.end());
-      std::printf("bench hex threads=%d order=%s element-cycles/s/core=%.4g median=%.4g\n", threads,
-                  order == solver::OrderKind::Deck ? "deck" : "metis", rates.back(), rates[rates.size() / 2]);
+      const char* name = order == solver::OrderKind::Deck ? "deck" : "metis";
+      std::printf("bench hex threads=%d order=%s element-cycles/s/core=%.4g\n", threads, name, rates.back());
+      std::printf("  (threads=%d order=%s: median %.4g, slowest %.4g of %d runs)\n", threads, name,
+                  rates[rates.size() / 2], rates.front(), repeat);
     }
   }
   return kExitOk;
