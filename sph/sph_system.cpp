@@ -40,133 +40,15 @@ bool invert(const double m[3][3], double* out) {
 
 constexpr double kIdentity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
-// The pair loops also in an AVX2 version, chosen at load time where the CPU has it (as the
-// hexahedron's packet kernels): VEX encoding and wider registers for the few operations the
-// compiler pairs, about 7 % on the bench cube. Without FMA the operations are the same IEEE
-// ones: the same bits on any x86-64.
-#define CRATER_PAIR_LOOP [[gnu::target_clones("avx2", "default")]]
-
-// The neighbour sums of the velocity gradient, sum_j m_j (v_j - v_i) (x) g, and of the
-// renormalisation moment, sum_j m_j (x_j - x_i) (x) g (both still to be divided by rho_i), with
-// the form's choices as template arguments so that the pair loop carries no branch on them.
-template <bool kRenorm, bool kOwn, bool kSeparate>
-CRATER_PAIR_LOOP void gradient_sums(const Points& pts, const NeighbourList& list, const double* IH, std::size_t i,
-                                    GradientSums& out) {
-  const auto [X, Y, Z, VX, VY, VZ, H, MS, C, R, A, P] = view(pts);
-  const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
-  double l00 = 0, l01 = 0, l02 = 0, l10 = 0, l11 = 0, l12 = 0, l20 = 0, l21 = 0, l22 = 0;
-  double m00 = 0, m01 = 0, m02 = 0, m10 = 0, m11 = 0, m12 = 0, m20 = 0, m21 = 0, m22 = 0;
-  int count = 0;
-  for (auto q = list.offset[i]; q < list.offset[i + 1]; ++q) {
-    const auto j = static_cast<std::size_t>(list.index[static_cast<std::size_t>(q)]);
-    if (!A[j]) continue;
-    if (kSeparate && P[j] != P[i]) continue;
-    const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double hk = kOwn || H[j] == hi ? hi : 0.5 * (hi + H[j]);
-    if (r2 >= kSupport * kSupport * hk * hk) continue;
-    ++count;
-    const double ihk = kOwn || hk == hi ? ihi : 1 / hk;
-    const double f = kernel_gradient_factor_inv(std::sqrt(r2), ihk) * MS[j];
-    const double gx = f * dx, gy = f * dy, gz = f * dz;
-    const double ux = VX[j] - vxi, uy = VY[j] - vyi, uz = VZ[j] - vzi;
-    l00 += ux * gx, l01 += ux * gy, l02 += ux * gz;
-    l10 += uy * gx, l11 += uy * gy, l12 += uy * gz;
-    l20 += uz * gx, l21 += uz * gy, l22 += uz * gz;
-    if (kRenorm) {
-      m00 -= dx * gx, m01 -= dx * gy, m02 -= dx * gz;
-      m10 -= dy * gx, m11 -= dy * gy, m12 -= dy * gz;
-      m20 -= dz * gx, m21 -= dz * gy, m22 -= dz * gz;
-    }
-  }
-  out = {{{l00, l01, l02}, {l10, l11, l12}, {l20, l21, l22}}, {{m00, m01, m02}, {m10, m11, m12}, {m20, m21, m22}}, count};
-}
-
-// The neighbour sums of the momentum equation: sum_j m_j f_i x_ij (which the particle's own
-// tensor multiplies afterwards), the neighbours' stress terms sum_j m_j f_j T_j . x_ij and the
-// viscous force, with the viscous heating; the form's choices are template arguments.
-template <bool kOwn, bool kSeparate, bool kFull>
-CRATER_PAIR_LOOP void momentum_sums(const Points& pts, const NeighbourList& list, const double* IH, const double* T,
-                                    const SphPartSetup* parts, std::size_t i, MomentumSums& out) {
-  const auto [X, Y, Z, VX, VY, VZ, H, MS, C, R, A, P] = view(pts);
-  const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
-  const SphPartSetup& pi = parts[P[i]];
-  double own_x = 0, own_y = 0, own_z = 0;  // sum_j m_j f_i x_ij
-  double fx = 0, fy = 0, fz = 0, heat = 0;  // the neighbours' stress terms and the viscosity
-  for (auto q = list.offset[i]; q < list.offset[i + 1]; ++q) {
-    const auto j = static_cast<std::size_t>(list.index[static_cast<std::size_t>(q)]);
-    if (!A[j]) continue;
-    if (kSeparate && P[j] != P[i]) continue;
-    const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double hj = H[j];
-    const bool same_h = hj == hi;
-    const double hij = same_h ? hi : 0.5 * (hi + hj);
-    const double reach = kOwn && !same_h ? std::max(hi, hj) : hij;
-    if (r2 >= kSupport * kSupport * reach * reach) continue;
-    const double r = std::sqrt(r2);
-    const double mj = MS[j];
-    // The kernel factors at h_i, h_j and their mean: one evaluation when the two are equal.
-    const double fi = kernel_gradient_factor_inv(r, ihi);
-    double fs = fi, f_own = fi, f_other = fi;
-    if (!same_h) [[unlikely]] {
-      fs = kernel_gradient_factor(r, hij);
-      f_own = kOwn ? fi : fs;
-      f_other = kOwn ? kernel_gradient_factor_inv(r, IH[j]) : fs;
-    }
-    const double wo = mj * f_own, wt = mj * f_other;
-    own_x += wo * dx;
-    own_y += wo * dy;
-    own_z += wo * dz;
-    if (kFull) {
-      const double* tj = &T[9 * j];
-      fx += wt * (tj[0] * dx + tj[1] * dy + tj[2] * dz);
-      fy += wt * (tj[3] * dx + tj[4] * dy + tj[5] * dz);
-      fz += wt * (tj[6] * dx + tj[7] * dy + tj[8] * dz);
-    } else {  // symmetric, Voigt order: two thirds of the loads
-      const double* tj = &T[6 * j];
-      fx += wt * (tj[0] * dx + tj[3] * dy + tj[5] * dz);
-      fy += wt * (tj[3] * dx + tj[1] * dy + tj[4] * dz);
-      fz += wt * (tj[5] * dx + tj[4] * dy + tj[2] * dz);
-    }
-    // Monaghan-Gingold viscosity on approaching pairs, with the pair's mean h, c and rho.
-    const double vdx = (vxi - VX[j]) * dx + (vyi - VY[j]) * dy + (vzi - VZ[j]) * dz;
-    if (vdx < 0 && r2 < kSupport * kSupport * hij * hij) {
-      const SphPartSetup& pj = parts[P[j]];
-      const double alpha = 0.5 * (pi.alpha + pj.alpha), beta = 0.5 * (pi.beta + pj.beta);
-      const double mu = hij * vdx / (r2 + 0.01 * hij * hij);
-      const double pv = (-alpha * 0.5 * (C[i] + C[j]) * mu + beta * mu * mu) / (0.5 * (R[i] + R[j]));
-      const double w = mj * pv * fs;
-      fx -= w * dx;
-      fy -= w * dy;
-      fz -= w * dz;
-      heat += 0.5 * w * vdx;
-    }
-  }
-  out = {{own_x, own_y, own_z}, {fx, fy, fz}, heat};
-}
-
-#undef CRATER_PAIR_LOOP
 
 }  // namespace
 
-SphSystem::MomentumSumsFn SphSystem::pick_momentum_sums() const {
-  const bool own = own_h(form_), sep = separate_parts_;
-  const bool full = renormalized(form_);  // S M^-T is not symmetric; S alone is
-  static constexpr MomentumSumsFn kTable[8] = {
-      momentum_sums<false, false, false>, momentum_sums<false, true, false>, momentum_sums<true, false, false>,
-      momentum_sums<true, true, false>,   momentum_sums<false, false, true>, momentum_sums<false, true, true>,
-      momentum_sums<true, false, true>,   momentum_sums<true, true, true>};
-  return kTable[4 * full + 2 * own + sep];
+MomentumSumsFn SphSystem::pick_momentum_sums() const {
+  return momentum_sums_for(renormalized(form_), own_h(form_), separate_parts_);
 }
 
-SphSystem::GradientSumsFn SphSystem::pick_gradient_sums() const {
-  const bool renorm = renormalized(form_), own = own_h(form_), sep = separate_parts_;
-  static constexpr GradientSumsFn kTable[8] = {
-      gradient_sums<false, false, false>, gradient_sums<false, false, true>, gradient_sums<false, true, false>,
-      gradient_sums<false, true, true>,   gradient_sums<true, false, false>,  gradient_sums<true, false, true>,
-      gradient_sums<true, true, false>,   gradient_sums<true, true, true>};
-  return kTable[4 * renorm + 2 * own + sep];
+GradientSumsFn SphSystem::pick_gradient_sums() const {
+  return gradient_sums_for(renormalized(form_), own_h(form_), separate_parts_);
 }
 
 SphSystem::SphSystem(const model::Model& m, const solver::Setup& setup) : n_(m.particles.size()) {

@@ -17,6 +17,7 @@
 #include "solver/setup.hpp"
 #include "solver/state.hpp"
 #include "sph/neighbours.hpp"
+#include "sph/pair_sums.hpp"
 #include "sph/points.hpp"
 #include "sph/symmetry.hpp"
 
@@ -29,20 +30,6 @@ struct SphPartSetup {
   double start = 0, death = 1e20;
   double alpha = 0.06, beta = 1.5;  // artificial viscosity: linear (Q2) and quadratic (Q1)
   const materials::MaterialModel* material = nullptr;  // the part's point model (owned by the solver's setup)
-};
-
-// A particle's neighbour sums for its velocity gradient (l) and renormalisation moment (m).
-struct GradientSums {
-  double l[3][3];
-  double m[3][3];
-  int count;  // neighbours inside the support
-};
-
-// A particle's neighbour sums for its momentum equation.
-struct MomentumSums {
-  double own[3];  // sum_j m_j f_i x_ij
-  double f[3];    // sum_j m_j f_j T_j . x_ij and the viscous force
-  double heat;    // viscous heating rate, per unit mass of the particle
 };
 
 struct SphPassReport {
@@ -78,11 +65,8 @@ class SphSystem {
   void kinematics(const std::vector<solver::PartSetup>& parts, solver::State& s, double dt);
   void forces(solver::State& s, double dt);
 
-  using GradientSumsFn = void (*)(const Points&, const NeighbourList&, const double*, std::size_t, GradientSums&);
   GradientSumsFn pick_gradient_sums() const;
   GradientSumsFn gradient_sums_ = nullptr;
-  using MomentumSumsFn = void (*)(const Points&, const NeighbourList&, const double*, const double*,
-                                  const SphPartSetup*, std::size_t, MomentumSums&);
   MomentumSumsFn pick_momentum_sums() const;
   MomentumSumsFn momentum_sums_ = nullptr;
   std::size_t n_ = 0;

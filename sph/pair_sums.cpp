@@ -1,0 +1,383 @@
+#include "sph/pair_sums.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include "sph/kernel.hpp"
+#include "sph/sph_system.hpp"
+
+namespace crater::sph {
+namespace {
+
+// --- The reference path: one neighbour at a time ---------------------------------------------
+
+// The neighbour sums of the velocity gradient, sum_j m_j (v_j - v_i) (x) g, and of the
+// renormalisation moment, sum_j m_j (x_j - x_i) (x) g (both still to be divided by rho_i), with
+// the form's choices as template arguments so that the pair loop carries no branch on them.
+template <bool kRenorm, bool kOwn, bool kSeparate>
+void gradient_reference(const Points& pts, const NeighbourList& list, const double* IH, std::size_t i,
+                        GradientSums& out) {
+  const auto [X, Y, Z, VX, VY, VZ, H, MS, C, R, A, P] = view(pts);
+  const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
+  double l00 = 0, l01 = 0, l02 = 0, l10 = 0, l11 = 0, l12 = 0, l20 = 0, l21 = 0, l22 = 0;
+  double m00 = 0, m01 = 0, m02 = 0, m10 = 0, m11 = 0, m12 = 0, m20 = 0, m21 = 0, m22 = 0;
+  int count = 0;
+  for (auto q = list.offset[i]; q < list.offset[i + 1]; ++q) {
+    const auto j = static_cast<std::size_t>(list.index[static_cast<std::size_t>(q)]);
+    if (!A[j]) continue;
+    if (kSeparate && P[j] != P[i]) continue;
+    const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double hk = kOwn || H[j] == hi ? hi : 0.5 * (hi + H[j]);
+    if (r2 >= kSupport * kSupport * hk * hk) continue;
+    ++count;
+    const double ihk = kOwn || hk == hi ? ihi : 1 / hk;
+    const double f = kernel_gradient_factor_inv(std::sqrt(r2), ihk) * MS[j];
+    const double gx = f * dx, gy = f * dy, gz = f * dz;
+    const double ux = VX[j] - vxi, uy = VY[j] - vyi, uz = VZ[j] - vzi;
+    l00 += ux * gx, l01 += ux * gy, l02 += ux * gz;
+    l10 += uy * gx, l11 += uy * gy, l12 += uy * gz;
+    l20 += uz * gx, l21 += uz * gy, l22 += uz * gz;
+    if (kRenorm) {
+      m00 -= dx * gx, m01 -= dx * gy, m02 -= dx * gz;
+      m10 -= dy * gx, m11 -= dy * gy, m12 -= dy * gz;
+      m20 -= dz * gx, m21 -= dz * gy, m22 -= dz * gz;
+    }
+  }
+  out = {{{l00, l01, l02}, {l10, l11, l12}, {l20, l21, l22}}, {{m00, m01, m02}, {m10, m11, m12}, {m20, m21, m22}}, count};
+}
+
+// The neighbour sums of the momentum equation: sum_j m_j f_i x_ij (which the particle's own
+// tensor multiplies afterwards), the neighbours' stress terms sum_j m_j f_j T_j . x_ij and the
+// viscous force, with the viscous heating; the form's choices are template arguments.
+template <bool kOwn, bool kSeparate, bool kFull>
+void momentum_reference(const Points& pts, const NeighbourList& list, const double* IH, const double* T,
+                        const SphPartSetup* parts, std::size_t i, MomentumSums& out) {
+  const auto [X, Y, Z, VX, VY, VZ, H, MS, C, R, A, P] = view(pts);
+  const double xi = X[i], yi = Y[i], zi = Z[i], vxi = VX[i], vyi = VY[i], vzi = VZ[i], hi = H[i], ihi = IH[i];
+  const SphPartSetup& pi = parts[P[i]];
+  double own_x = 0, own_y = 0, own_z = 0;  // sum_j m_j f_i x_ij
+  double fx = 0, fy = 0, fz = 0, heat = 0;  // the neighbours' stress terms and the viscosity
+  for (auto q = list.offset[i]; q < list.offset[i + 1]; ++q) {
+    const auto j = static_cast<std::size_t>(list.index[static_cast<std::size_t>(q)]);
+    if (!A[j]) continue;
+    if (kSeparate && P[j] != P[i]) continue;
+    const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double hj = H[j];
+    const bool same_h = hj == hi;
+    const double hij = same_h ? hi : 0.5 * (hi + hj);
+    const double reach = kOwn && !same_h ? std::max(hi, hj) : hij;
+    if (r2 >= kSupport * kSupport * reach * reach) continue;
+    const double r = std::sqrt(r2);
+    const double mj = MS[j];
+    // The kernel factors at h_i, h_j and their mean: one evaluation when the two are equal.
+    const double fi = kernel_gradient_factor_inv(r, ihi);
+    double fs = fi, f_own = fi, f_other = fi;
+    if (!same_h) [[unlikely]] {
+      fs = kernel_gradient_factor(r, hij);
+      f_own = kOwn ? fi : fs;
+      f_other = kOwn ? kernel_gradient_factor_inv(r, IH[j]) : fs;
+    }
+    const double wo = mj * f_own, wt = mj * f_other;
+    own_x += wo * dx;
+    own_y += wo * dy;
+    own_z += wo * dz;
+    if (kFull) {
+      const double* tj = &T[9 * j];
+      fx += wt * (tj[0] * dx + tj[1] * dy + tj[2] * dz);
+      fy += wt * (tj[3] * dx + tj[4] * dy + tj[5] * dz);
+      fz += wt * (tj[6] * dx + tj[7] * dy + tj[8] * dz);
+    } else {  // symmetric, Voigt order: two thirds of the loads
+      const double* tj = &T[6 * j];
+      fx += wt * (tj[0] * dx + tj[3] * dy + tj[5] * dz);
+      fy += wt * (tj[3] * dx + tj[1] * dy + tj[4] * dz);
+      fz += wt * (tj[5] * dx + tj[4] * dy + tj[2] * dz);
+    }
+    // Monaghan-Gingold viscosity on approaching pairs, with the pair's mean h, c and rho.
+    const double vdx = (vxi - VX[j]) * dx + (vyi - VY[j]) * dy + (vzi - VZ[j]) * dz;
+    if (vdx < 0 && r2 < kSupport * kSupport * hij * hij) {
+      const SphPartSetup& pj = parts[P[j]];
+      const double alpha = 0.5 * (pi.alpha + pj.alpha), beta = 0.5 * (pi.beta + pj.beta);
+      const double mu = hij * vdx / (r2 + 0.01 * hij * hij);
+      const double pv = (-alpha * 0.5 * (C[i] + C[j]) * mu + beta * mu * mu) / (0.5 * (R[i] + R[j]));
+      const double w = mj * pv * fs;
+      fx -= w * dx;
+      fy -= w * dy;
+      fz -= w * dz;
+      heat += 0.5 * w * vdx;
+    }
+  }
+  out = {{own_x, own_y, own_z}, {fx, fy, fz}, heat};
+}
+
+
+// --- The lanes path -------------------------------------------------------------------------
+
+// Four doubles (two SSE2 registers, one AVX2 register) and lane masks (all ones or zero).
+// The helpers taking and returning them are always inlined, never called: GCC's note that a
+// 32-byte vector argument's ABI differs without AVX does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+using v4d = double __attribute__((vector_size(32)));
+using v4m = std::int64_t __attribute__((vector_size(32)));
+constexpr int kLanes = 4;
+
+#define CRATER_LANE [[gnu::always_inline]] inline
+
+CRATER_LANE v4d splat(double a) { return v4d{a, a, a, a}; }
+CRATER_LANE v4d masked(v4m m, v4d a) { return reinterpret_cast<v4d>(reinterpret_cast<v4m>(a) & m); }
+CRATER_LANE v4d pick(v4m m, v4d a, v4d b) {
+  return reinterpret_cast<v4d>((reinterpret_cast<v4m>(a) & m) | (reinterpret_cast<v4m>(b) & ~m));
+}
+CRATER_LANE bool any(v4m m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+CRATER_LANE int lanes_set(v4m m) { return static_cast<int>(-(m[0] + m[1] + m[2] + m[3])); }
+CRATER_LANE double total(v4d a) { return ((a[0] + a[1]) + a[2]) + a[3]; }
+CRATER_LANE v4d lane_sqrt(v4d a) { return v4d{std::sqrt(a[0]), std::sqrt(a[1]), std::sqrt(a[2]), std::sqrt(a[3])}; }
+template <class F>
+CRATER_LANE v4d gather(const F* f, const std::size_t (&j)[kLanes]) {
+  return v4d{static_cast<double>(f[j[0]]), static_cast<double>(f[j[1]]), static_cast<double>(f[j[2]]),
+             static_cast<double>(f[j[3]])};
+}
+
+// kernel_gradient_factor_inv (kernel.hpp) in four lanes, with the same operations in the same
+// order: each lane's value is the scalar function's bits. The pieces are chosen by masks.
+CRATER_LANE v4d gradient_factor(v4d r, v4d inv_h) {
+  const v4d q = r * inv_h;
+  const v4d inv_h2 = inv_h * inv_h;
+  const v4d sigma = std::numbers::inv_pi * inv_h2 * inv_h2 * inv_h;
+  const v4d t = 2.0 - q;
+  const v4d inner = -3.0 + 2.25 * q;
+  // -0.75 t^2 / q where q > 0; at q = 0 (inner piece) the division is by 1 and unused.
+  const v4m positive = q > 0.0;
+  const v4d outer = masked(positive, -0.75 * t * t / pick(positive, q, splat(1.0)));
+  return masked(q < 2.0, sigma * pick(q < 1.0, inner, outer));
+}
+
+// A chunk of a row: four neighbour indices (a short last chunk repeats its first neighbour in
+// the spare lanes, whose mask is off).
+struct Chunk {
+  std::size_t j[kLanes];
+  v4m valid;
+};
+
+CRATER_LANE Chunk chunk_at(const std::int32_t* index, std::int64_t q, std::int64_t end) {
+  const auto lanes = static_cast<int>(std::min<std::int64_t>(kLanes, end - q));
+  Chunk c;
+  for (int p = 0; p < kLanes; ++p) c.j[p] = static_cast<std::size_t>(index[q + (p < lanes ? p : 0)]);
+  c.valid = v4m{0, 1, 2, 3} < static_cast<std::int64_t>(lanes);
+  return c;
+}
+
+// Lanes whose neighbour takes part: in the list's chunk, active and (CONT = 1) of the same part.
+template <bool kSeparate>
+CRATER_LANE v4m partners(const PointView& v, std::size_t i, const Chunk& c) {
+  v4m m = c.valid & (gather(v.active, c.j) != 0.0);
+  if constexpr (kSeparate) m &= gather(v.part, c.j) == static_cast<double>(v.part[i]);
+  return m;
+}
+
+// The pair loops also in an AVX2 version, chosen at load time where the CPU has it: one
+// register per chunk there, two SSE2 registers elsewhere; without FMA the same operations.
+#define CRATER_PAIR_LOOP [[gnu::target_clones("avx2", "default")]]
+
+// The row's neighbours that take part, in list order, handed to `body` four at a time (the
+// last chunk with its spare lanes off). The chunks are cut from the partners alone, not from
+// the candidates, so that a neighbour's lane does not depend on which candidates beyond the
+// support the list happens to hold: the sums are the same bits whenever the list was rebuilt.
+// `take` gives the lanes of a chunk of candidates that take part.
+template <class Take, class Body>
+CRATER_LANE void for_each_partner_chunk(const NeighbourList& list, std::size_t i, const Take& take, const Body& body) {
+  std::size_t held[2 * kLanes];
+  int n = 0;
+  const auto end = list.offset[i + 1];
+  for (auto q = list.offset[i]; q < end; q += kLanes) {
+    const Chunk c = chunk_at(list.index.data(), q, end);
+    const v4m t = take(c);
+    for (int p = 0; p < kLanes; ++p) {  // without a branch: which lanes take part is unpredictable
+      held[n] = c.j[p];
+      n += static_cast<int>(t[p] & 1);
+    }
+    if (n >= kLanes) {
+      Chunk full;
+      for (int p = 0; p < kLanes; ++p) full.j[p] = held[p];
+      full.valid = v4m{-1, -1, -1, -1};
+      body(full);
+      for (int p = kLanes; p < n; ++p) held[p - kLanes] = held[p];
+      n -= kLanes;
+    }
+  }
+  if (n > 0) {
+    Chunk last;
+    for (int p = 0; p < kLanes; ++p) last.j[p] = held[p < n ? p : 0];
+    last.valid = v4m{0, 1, 2, 3} < static_cast<std::int64_t>(n);
+    body(last);
+  }
+}
+
+#define CRATER_LAMBDA __attribute__((always_inline))
+
+template <bool kRenorm, bool kOwn, bool kSeparate>
+CRATER_PAIR_LOOP void gradient_lanes(const Points& pts, const NeighbourList& list, const double* IH, std::size_t i,
+                                     GradientSums& out) {
+  const PointView v = view(pts);
+  const v4d xi = splat(v.x[i]), yi = splat(v.y[i]), zi = splat(v.z[i]);
+  const v4d vxi = splat(v.vx[i]), vyi = splat(v.vy[i]), vzi = splat(v.vz[i]);
+  const v4d hi = splat(v.h[i]), ihi = splat(IH[i]);
+  v4d l[9] = {}, m[9] = {};
+  int count = 0;
+  // The pair's h: h_i (own-h forms) or the mean where h_j differs (symmetric forms).
+  const auto pair_h = [&](const Chunk& c) CRATER_LAMBDA {
+    if constexpr (kOwn) return hi;
+    const v4d hj = gather(v.h, c.j);
+    return pick(hj == hi, hi, 0.5 * (hi + hj));
+  };
+  const auto take = [&](const Chunk& c) CRATER_LAMBDA {
+    const v4d dx = xi - gather(v.x, c.j), dy = yi - gather(v.y, c.j), dz = zi - gather(v.z, c.j);
+    const v4d r2 = dx * dx + dy * dy + dz * dz, hk = pair_h(c);
+    return partners<kSeparate>(v, i, c) & (r2 < kSupport * kSupport * hk * hk);
+  };
+  const auto body = [&](const Chunk& c) CRATER_LAMBDA {
+    const v4d dx = xi - gather(v.x, c.j), dy = yi - gather(v.y, c.j), dz = zi - gather(v.z, c.j);
+    const v4d r2 = dx * dx + dy * dy + dz * dz;
+    count += lanes_set(c.valid);
+    // 1/h_i is IH[i] = 1/H[i]: the same bits as 1/hk where hk = h_i.
+    const v4d ihk = kOwn ? ihi : 1.0 / pair_h(c);
+    const v4d f = masked(c.valid, gradient_factor(lane_sqrt(r2), ihk) * gather(v.mass, c.j));
+    const v4d gx = f * dx, gy = f * dy, gz = f * dz;
+    const v4d ux = masked(c.valid, gather(v.vx, c.j) - vxi), uy = masked(c.valid, gather(v.vy, c.j) - vyi),
+              uz = masked(c.valid, gather(v.vz, c.j) - vzi);
+    l[0] += ux * gx, l[1] += ux * gy, l[2] += ux * gz;
+    l[3] += uy * gx, l[4] += uy * gy, l[5] += uy * gz;
+    l[6] += uz * gx, l[7] += uz * gy, l[8] += uz * gz;
+    if constexpr (kRenorm) {
+      m[0] -= dx * gx, m[1] -= dx * gy, m[2] -= dx * gz;
+      m[3] -= dy * gx, m[4] -= dy * gy, m[5] -= dy * gz;
+      m[6] -= dz * gx, m[7] -= dz * gy, m[8] -= dz * gz;
+    }
+  };
+  for_each_partner_chunk(list, i, take, body);
+  for (int k = 0; k < 9; ++k) {
+    out.l[k / 3][k % 3] = total(l[k]);
+    out.m[k / 3][k % 3] = total(m[k]);
+  }
+  out.count = count;
+}
+
+template <bool kOwn, bool kSeparate, bool kFull>
+CRATER_PAIR_LOOP void momentum_lanes(const Points& pts, const NeighbourList& list, const double* IH, const double* T,
+                                     const SphPartSetup* parts, std::size_t i, MomentumSums& out) {
+  const PointView v = view(pts);
+  const v4d xi = splat(v.x[i]), yi = splat(v.y[i]), zi = splat(v.z[i]);
+  const v4d vxi = splat(v.vx[i]), vyi = splat(v.vy[i]), vzi = splat(v.vz[i]);
+  const v4d hi = splat(v.h[i]), ihi = splat(IH[i]), ci = splat(v.c[i]), ri = splat(v.rho[i]);
+  const SphPartSetup& pi = parts[v.part[i]];
+  v4d own_x = {}, own_y = {}, own_z = {}, fx = {}, fy = {}, fz = {}, heat = {};
+  // The reach of a pair: the larger h (own-h forms) or the mean (symmetric forms).
+  const auto reach_of = [&](const v4d& hj, const v4m& same_h) CRATER_LAMBDA {
+    const v4d hij = pick(same_h, hi, 0.5 * (hi + hj));
+    return kOwn ? pick(same_h, hij, pick(hi > hj, hi, hj)) : hij;
+  };
+  const auto partner = [&](const Chunk& c) CRATER_LAMBDA {
+    const v4d dx = xi - gather(v.x, c.j), dy = yi - gather(v.y, c.j), dz = zi - gather(v.z, c.j);
+    const v4d r2 = dx * dx + dy * dy + dz * dz, hj = gather(v.h, c.j), reach = reach_of(hj, hj == hi);
+    return partners<kSeparate>(v, i, c) & (r2 < kSupport * kSupport * reach * reach);
+  };
+  const auto body = [&](const Chunk& c) CRATER_LAMBDA {
+    const v4m take = c.valid;
+    const v4d dx = xi - gather(v.x, c.j), dy = yi - gather(v.y, c.j), dz = zi - gather(v.z, c.j);
+    const v4d r2 = dx * dx + dy * dy + dz * dz;
+    const v4d hj = gather(v.h, c.j);
+    const v4m same_h = hj == hi;
+    const bool all_same = !any(~same_h);
+    const v4d hij = all_same ? hi : pick(same_h, hi, 0.5 * (hi + hj));
+    const v4d r = lane_sqrt(r2);
+    const v4d mj = gather(v.mass, c.j);
+    // The kernel factors at h_i, h_j and their mean: one evaluation when all four are equal;
+    // otherwise each lane's h_j = h_i gives the same bits from every evaluation.
+    const v4d fi = gradient_factor(r, ihi);
+    v4d fs = fi, f_own = fi, f_other = fi;
+    if (!all_same) [[unlikely]] {
+      fs = gradient_factor(r, 1.0 / hij);
+      f_own = kOwn ? fi : fs;
+      f_other = kOwn ? gradient_factor(r, gather(IH, c.j)) : fs;
+    }
+    const v4d wo = masked(take, mj * f_own), wt = masked(take, mj * f_other);
+    own_x += wo * dx;
+    own_y += wo * dy;
+    own_z += wo * dz;
+    // Entry k of the four neighbours' tensors.
+    constexpr std::size_t w = kFull ? 9 : 6;
+    const auto t = [&](std::size_t k) CRATER_LAMBDA {
+      return v4d{T[w * c.j[0] + k], T[w * c.j[1] + k], T[w * c.j[2] + k], T[w * c.j[3] + k]};
+    };
+    if constexpr (kFull) {
+      fx += masked(take, wt * (t(0) * dx + t(1) * dy + t(2) * dz));
+      fy += masked(take, wt * (t(3) * dx + t(4) * dy + t(5) * dz));
+      fz += masked(take, wt * (t(6) * dx + t(7) * dy + t(8) * dz));
+    } else {  // symmetric, Voigt order: two thirds of the loads
+      const v4d xy = t(3), yz = t(4), zx = t(5);
+      fx += masked(take, wt * (t(0) * dx + xy * dy + zx * dz));
+      fy += masked(take, wt * (xy * dx + t(1) * dy + yz * dz));
+      fz += masked(take, wt * (zx * dx + yz * dy + t(2) * dz));
+    }
+    // Monaghan-Gingold viscosity on approaching pairs, with the pair's mean h, c and rho.
+    const v4d vdx = (vxi - gather(v.vx, c.j)) * dx + (vyi - gather(v.vy, c.j)) * dy + (vzi - gather(v.vz, c.j)) * dz;
+    const v4m viscous = take & (vdx < 0.0) & (r2 < kSupport * kSupport * hij * hij);
+    if (!any(viscous)) return;
+    v4d alpha_j, beta_j;
+    for (int p = 0; p < kLanes; ++p) {
+      const SphPartSetup& pj = parts[v.part[c.j[p]]];
+      alpha_j[p] = pj.alpha;
+      beta_j[p] = pj.beta;
+    }
+    const v4d alpha = 0.5 * (pi.alpha + alpha_j), beta = 0.5 * (pi.beta + beta_j);
+    const v4d mu = hij * vdx / (r2 + 0.01 * hij * hij);
+    const v4d pv = (-alpha * 0.5 * (ci + gather(v.c, c.j)) * mu + beta * mu * mu) / (0.5 * (ri + gather(v.rho, c.j)));
+    const v4d wv = masked(viscous, mj * pv * fs);
+    fx -= wv * dx;
+    fy -= wv * dy;
+    fz -= wv * dz;
+    heat += masked(viscous, 0.5 * wv * vdx);
+  };
+  for_each_partner_chunk(list, i, partner, body);
+  out = {{total(own_x), total(own_y), total(own_z)}, {total(fx), total(fy), total(fz)}, total(heat)};
+}
+
+#undef CRATER_LAMBDA
+#undef CRATER_PAIR_LOOP
+#undef CRATER_LANE
+
+}  // namespace
+
+GradientSumsFn gradient_sums_for(bool renorm, bool own, bool separate, PairPath path) {
+  static constexpr GradientSumsFn kLanesTable[8] = {
+      gradient_lanes<false, false, false>, gradient_lanes<false, false, true>, gradient_lanes<false, true, false>,
+      gradient_lanes<false, true, true>,   gradient_lanes<true, false, false>,  gradient_lanes<true, false, true>,
+      gradient_lanes<true, true, false>,   gradient_lanes<true, true, true>};
+  static constexpr GradientSumsFn kReferenceTable[8] = {
+      gradient_reference<false, false, false>, gradient_reference<false, false, true>,
+      gradient_reference<false, true, false>,  gradient_reference<false, true, true>,
+      gradient_reference<true, false, false>,  gradient_reference<true, false, true>,
+      gradient_reference<true, true, false>,   gradient_reference<true, true, true>};
+  const int k = 4 * renorm + 2 * own + separate;
+  return path == PairPath::Lanes ? kLanesTable[k] : kReferenceTable[k];
+}
+
+MomentumSumsFn momentum_sums_for(bool renorm, bool own, bool separate, PairPath path) {
+  // S M^-T is not symmetric (the renormalised forms carry 9 entries); S alone is.
+  static constexpr MomentumSumsFn kLanesTable[8] = {
+      momentum_lanes<false, false, false>, momentum_lanes<false, true, false>, momentum_lanes<true, false, false>,
+      momentum_lanes<true, true, false>,   momentum_lanes<false, false, true>, momentum_lanes<false, true, true>,
+      momentum_lanes<true, false, true>,   momentum_lanes<true, true, true>};
+  static constexpr MomentumSumsFn kReferenceTable[8] = {
+      momentum_reference<false, false, false>, momentum_reference<false, true, false>,
+      momentum_reference<true, false, false>,  momentum_reference<true, true, false>,
+      momentum_reference<false, false, true>,  momentum_reference<false, true, true>,
+      momentum_reference<true, false, true>,   momentum_reference<true, true, true>};
+  const int k = 4 * renorm + 2 * own + separate;
+  return path == PairPath::Lanes ? kLanesTable[k] : kReferenceTable[k];
+}
+
+}  // namespace crater::sph
