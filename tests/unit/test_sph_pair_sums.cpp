@@ -83,7 +83,9 @@ TEST(SphPairSums, TheLanesGiveTheReferencesGradientSums) {
       for (int r = 0; r < 3; ++r)
         for (int s = 0; s < 3; ++s) {
           ASSERT_NEAR(a.l[r][s], b.l[r][s], kTolerance) << "particle " << i << " case " << k;
-          if (renorm) ASSERT_NEAR(a.m[r][s], b.m[r][s], kTolerance) << "particle " << i << " case " << k;
+          if (renorm) {
+            ASSERT_NEAR(a.m[r][s], b.m[r][s], kTolerance) << "particle " << i << " case " << k;
+          }
         }
     }
     EXPECT_GT(pairs, 20 * static_cast<long>(c.pts.n)) << "case " << k;  // the supports are full inside
