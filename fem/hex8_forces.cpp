@@ -39,7 +39,7 @@ void material_point(const solver::PartSetup& part, solver::Hexes& h, std::size_t
   const double trd = materials::fill_rates(l, part.uses_rate, in);
   in.dt = dt;
   in.density = h.mass[e] / volume;
-  const double length = q.max_face_area[p] > 0 ? volume / q.max_face_area[p] : 0.0;  // one_point_length
+  const double length = one_point_length(volume, q.max_face_area[p]);  // the time step's length
   const double lq = std::cbrt(volume);  // V^(1/3): the viscosity length; its square scales the hourglass
   // Fracture-energy regularisation takes the cube root of the volume (MAT_159's element length).
   in.length = lq;

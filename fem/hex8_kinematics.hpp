@@ -16,7 +16,10 @@ struct HexKinematics {
 void hex_kinematics(const double x[3][8], HexKinematics& k, bool gamma = true);
 
 // LS-DYNA's characteristic length of a one-point solid: volume over the largest face area.
-inline double one_point_length(const HexKinematics& k) { return k.max_face_area > 0 ? k.volume / k.max_face_area : 0.0; }
+inline double one_point_length(double volume, double max_face_area) {
+  return max_face_area > 0 ? volume / max_face_area : 0.0;
+}
+inline double one_point_length(const HexKinematics& k) { return one_point_length(k.volume, k.max_face_area); }
 
 // The four hourglass base vectors (Gamma), +-1 per node.
 extern const double kHourglassBase[4][8];

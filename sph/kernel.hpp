@@ -46,16 +46,19 @@ constexpr double kernel_derivative(double r, double h) {
 // reaches r = 0, so the division by q there is safe.
 // The same with 1/h given: the pair loops keep 1/h per particle and save the division. Both
 // pieces are computed and one is selected, without a branch: inside a neighbour loop the
-// two shells come in no predictable order.
-constexpr double kernel_gradient_factor_inv(double r, double inv_h) {
-  const double q = r * inv_h;
-  const double inv_h2 = inv_h * inv_h;
-  const double sigma = std::numbers::inv_pi * inv_h2 * inv_h2 * inv_h;
-  const double t = 2.0 - q;
-  const double inner = -3.0 + 2.25 * q;
-  const double outer = q > 0.0 ? -0.75 * t * t / q : 0.0;
-  const double piece = q < 1.0 ? inner : outer;
-  return q < 2.0 ? sigma * piece : 0.0;
+// two shells come in no predictable order. T is double, or the pair loops' GCC vector of
+// four doubles (sph/pair_sums.cpp), for which ?: chooses lane by lane: each lane gets the
+// scalar function's bits.
+template <class T>
+constexpr T kernel_gradient_factor_inv(T r, T inv_h) {
+  const T q = r * inv_h;
+  const T inv_h2 = inv_h * inv_h;
+  const T sigma = std::numbers::inv_pi * inv_h2 * inv_h2 * inv_h;
+  const T t = 2.0 - q;
+  const T inner = -3.0 + 2.25 * q;
+  const T outer = q > 0.0 ? -0.75 * t * t / q : T{};
+  const T piece = q < 1.0 ? inner : outer;
+  return q < 2.0 ? sigma * piece : T{};
 }
 
 constexpr double kernel_gradient_factor(double r, double h) {

@@ -1,3 +1,8 @@
+// The lanes path passes GCC vectors of four doubles between functions of this file (and the
+// kernel's template), all compiled together: GCC's note that a 32-byte vector argument's ABI
+// differs without AVX concerns calls across separately built code, which none of these are.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 #include "sph/pair_sums.hpp"
 
 #include <algorithm>
@@ -52,7 +57,7 @@ void gradient_reference(const Points& pts, const NeighbourList& list, const doub
 // The neighbour sums of the momentum equation: sum_j m_j f_i x_ij (which the particle's own
 // tensor multiplies afterwards), the neighbours' stress terms sum_j m_j f_j T_j . x_ij and the
 // viscous force, with the viscous heating; the form's choices are template arguments.
-template <bool kOwn, bool kSeparate, bool kFull>
+template <bool kFull, bool kOwn, bool kSeparate>
 void momentum_reference(const Points& pts, const NeighbourList& list, const double* IH, const double* T,
                         const SphPartSetup* parts, std::size_t i, MomentumSums& out) {
   const auto [X, Y, Z, VX, VY, VZ, H, MS, C, R, A, P] = view(pts);
@@ -117,9 +122,6 @@ void momentum_reference(const Points& pts, const NeighbourList& list, const doub
 // --- The lanes path -------------------------------------------------------------------------
 
 // Four doubles (two SSE2 registers, one AVX2 register) and lane masks (all ones or zero).
-// The helpers taking and returning them are always inlined, never called: GCC's note that a
-// 32-byte vector argument's ABI differs without AVX does not apply.
-#pragma GCC diagnostic ignored "-Wpsabi"
 using v4d = double __attribute__((vector_size(32)));
 using v4m = std::int64_t __attribute__((vector_size(32)));
 constexpr int kLanes = 4;
@@ -139,20 +141,6 @@ template <class F>
 CRATER_LANE v4d gather(const F* f, const std::size_t (&j)[kLanes]) {
   return v4d{static_cast<double>(f[j[0]]), static_cast<double>(f[j[1]]), static_cast<double>(f[j[2]]),
              static_cast<double>(f[j[3]])};
-}
-
-// kernel_gradient_factor_inv (kernel.hpp) in four lanes, with the same operations in the same
-// order: each lane's value is the scalar function's bits. The pieces are chosen by masks.
-CRATER_LANE v4d gradient_factor(v4d r, v4d inv_h) {
-  const v4d q = r * inv_h;
-  const v4d inv_h2 = inv_h * inv_h;
-  const v4d sigma = std::numbers::inv_pi * inv_h2 * inv_h2 * inv_h;
-  const v4d t = 2.0 - q;
-  const v4d inner = -3.0 + 2.25 * q;
-  // -0.75 t^2 / q where q > 0; at q = 0 (inner piece) the division is by 1 and unused.
-  const v4m positive = q > 0.0;
-  const v4d outer = masked(positive, -0.75 * t * t / pick(positive, q, splat(1.0)));
-  return masked(q < 2.0, sigma * pick(q < 1.0, inner, outer));
 }
 
 // A chunk of a row: four neighbour indices (a short last chunk repeats its first neighbour in
@@ -244,7 +232,7 @@ CRATER_PAIR_LOOP void gradient_lanes(const Points& pts, const NeighbourList& lis
     count += lanes_set(c.valid);
     // 1/h_i is IH[i] = 1/H[i]: the same bits as 1/hk where hk = h_i.
     const v4d ihk = kOwn ? ihi : 1.0 / pair_h(c);
-    const v4d f = masked(c.valid, gradient_factor(lane_sqrt(r2), ihk) * gather(v.mass, c.j));
+    const v4d f = masked(c.valid, kernel_gradient_factor_inv(lane_sqrt(r2), ihk) * gather(v.mass, c.j));
     const v4d gx = f * dx, gy = f * dy, gz = f * dz;
     const v4d ux = masked(c.valid, gather(v.vx, c.j) - vxi), uy = masked(c.valid, gather(v.vy, c.j) - vyi),
               uz = masked(c.valid, gather(v.vz, c.j) - vzi);
@@ -265,7 +253,7 @@ CRATER_PAIR_LOOP void gradient_lanes(const Points& pts, const NeighbourList& lis
   out.count = count;
 }
 
-template <bool kOwn, bool kSeparate, bool kFull>
+template <bool kFull, bool kOwn, bool kSeparate>
 CRATER_PAIR_LOOP void momentum_lanes(const Points& pts, const NeighbourList& list, const double* IH, const double* T,
                                      const SphPartSetup* parts, std::size_t i, MomentumSums& out) {
   const PointView v = view(pts);
@@ -296,12 +284,12 @@ CRATER_PAIR_LOOP void momentum_lanes(const Points& pts, const NeighbourList& lis
     const v4d mj = gather(v.mass, c.j);
     // The kernel factors at h_i, h_j and their mean: one evaluation when all four are equal;
     // otherwise each lane's h_j = h_i gives the same bits from every evaluation.
-    const v4d fi = gradient_factor(r, ihi);
+    const v4d fi = kernel_gradient_factor_inv(r, ihi);
     v4d fs = fi, f_own = fi, f_other = fi;
     if (!all_same) [[unlikely]] {
-      fs = gradient_factor(r, 1.0 / hij);
+      fs = kernel_gradient_factor_inv(r, 1.0 / hij);
       f_own = kOwn ? fi : fs;
-      f_other = kOwn ? gradient_factor(r, gather(IH, c.j)) : fs;
+      f_other = kOwn ? kernel_gradient_factor_inv(r, gather(IH, c.j)) : fs;
     }
     const v4d wo = masked(take, mj * f_own), wt = masked(take, mj * f_other);
     own_x += wo * dx;
@@ -351,33 +339,29 @@ CRATER_PAIR_LOOP void momentum_lanes(const Points& pts, const NeighbourList& lis
 
 }  // namespace
 
+// The eight instances of a pair loop, indexed 4 renorm + 2 own + separate: its template
+// arguments in that order.
+#define CRATER_FORM_TABLE(f)                                                                     \
+  {                                                                                              \
+    f<false, false, false>, f<false, false, true>, f<false, true, false>, f<false, true, true>,  \
+        f<true, false, false>, f<true, false, true>, f<true, true, false>, f<true, true, true> \
+  }
+
 GradientSumsFn gradient_sums_for(bool renorm, bool own, bool separate, PairPath path) {
-  static constexpr GradientSumsFn kLanesTable[8] = {
-      gradient_lanes<false, false, false>, gradient_lanes<false, false, true>, gradient_lanes<false, true, false>,
-      gradient_lanes<false, true, true>,   gradient_lanes<true, false, false>,  gradient_lanes<true, false, true>,
-      gradient_lanes<true, true, false>,   gradient_lanes<true, true, true>};
-  static constexpr GradientSumsFn kReferenceTable[8] = {
-      gradient_reference<false, false, false>, gradient_reference<false, false, true>,
-      gradient_reference<false, true, false>,  gradient_reference<false, true, true>,
-      gradient_reference<true, false, false>,  gradient_reference<true, false, true>,
-      gradient_reference<true, true, false>,   gradient_reference<true, true, true>};
+  static constexpr GradientSumsFn kLanesTable[8] = CRATER_FORM_TABLE(gradient_lanes);
+  static constexpr GradientSumsFn kReferenceTable[8] = CRATER_FORM_TABLE(gradient_reference);
   const int k = 4 * renorm + 2 * own + separate;
   return path == PairPath::Lanes ? kLanesTable[k] : kReferenceTable[k];
 }
 
 MomentumSumsFn momentum_sums_for(bool renorm, bool own, bool separate, PairPath path) {
-  // S M^-T is not symmetric (the renormalised forms carry 9 entries); S alone is.
-  static constexpr MomentumSumsFn kLanesTable[8] = {
-      momentum_lanes<false, false, false>, momentum_lanes<false, true, false>, momentum_lanes<true, false, false>,
-      momentum_lanes<true, true, false>,   momentum_lanes<false, false, true>, momentum_lanes<false, true, true>,
-      momentum_lanes<true, false, true>,   momentum_lanes<true, true, true>};
-  static constexpr MomentumSumsFn kReferenceTable[8] = {
-      momentum_reference<false, false, false>, momentum_reference<false, true, false>,
-      momentum_reference<true, false, false>,  momentum_reference<true, true, false>,
-      momentum_reference<false, false, true>,  momentum_reference<false, true, true>,
-      momentum_reference<true, false, true>,   momentum_reference<true, true, true>};
+  // S M^-T is not symmetric (the renormalised forms carry all 9 entries of T); S alone is.
+  static constexpr MomentumSumsFn kLanesTable[8] = CRATER_FORM_TABLE(momentum_lanes);
+  static constexpr MomentumSumsFn kReferenceTable[8] = CRATER_FORM_TABLE(momentum_reference);
   const int k = 4 * renorm + 2 * own + separate;
   return path == PairPath::Lanes ? kLanesTable[k] : kReferenceTable[k];
 }
+
+#undef CRATER_FORM_TABLE
 
 }  // namespace crater::sph
