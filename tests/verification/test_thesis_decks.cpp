@@ -1,6 +1,7 @@
-// The thesis's four reference decks (decks/thesis/) are read and run 50 cycles at their coarsest
-// spacing (2 mm, the deck's default), each from a copy in a temporary folder so that its meshes
-// are made there on first use from the deck's own *PARAMETERs. And the demo (`scripts/crater`
+// The thesis's reference decks (decks/thesis/: the four, and the RCC's quarter model of the
+// convergence study) are read and run 50 cycles at their coarsest spacing (2 mm, the deck's
+// default), each from a copy in a temporary folder so that its meshes are made there on first
+// use from the deck's own *PARAMETERs. And the demo (`scripts/crater`
 // with no arguments: the 8 mm sphere at 1000 m/s on a small plate) runs to its end.
 #include <gtest/gtest.h>
 
@@ -42,7 +43,8 @@ TEST_P(ThesisDeck, ChecksAndRuns50CyclesAtTheCoarsestSpacing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Decks, ThesisDeck,
-                         ::testing::Values("sphere6_quarter", "sphere8_quarter", "rcc8_full", "fsp_quarter"));
+                         ::testing::Values("sphere6_quarter", "sphere8_quarter", "rcc8_full", "rcc8_quarter",
+                                           "fsp_quarter"));
 
 // The demo's run: the 2.09 g sphere at 1000 m/s stops in the 50 mm plate. The empirical
 // formulas give 26 (NDRC), 28 (Li-Chen) and 32 mm (Forrestal) there; the experiment's deepest
