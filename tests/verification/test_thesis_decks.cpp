@@ -1,8 +1,9 @@
-// The thesis's reference decks (decks/thesis/: the four, and the RCC's quarter model of the
-// convergence study) are read and run 50 cycles at their coarsest spacing (2 mm, the deck's
-// default), each from a copy in a temporary folder so that its meshes are made there on first
-// use from the deck's own *PARAMETERs. And the demo (`scripts/crater`
-// with no arguments: the 8 mm sphere at 1000 m/s on a small plate) runs to its end.
+// The thesis's reference decks (decks/thesis/: the four, the RCC's quarter model of the
+// convergence study and the side studies' decks under studies/) are read and run 50 cycles at
+// their coarsest spacing (2 mm, the deck's default), each from a copy in a temporary folder so
+// that its meshes are made there on first use from the deck's own *PARAMETERs. And the demo
+// (`scripts/crater` with no arguments: the 8 mm sphere at 1000 m/s on a small plate) runs to
+// its end.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,7 +26,7 @@ class ThesisDeck : public ::testing::TestWithParam<const char*> {};
 TEST_P(ThesisDeck, ChecksAndRuns50CyclesAtTheCoarsestSpacing) {
   test::TempDir dir;
   const std::string name = std::string(GetParam()) + ".k";
-  const auto deck = dir.path() / name;
+  const auto deck = dir.path() / std::filesystem::path(name).filename();
   std::filesystem::copy_file(test::source_path("decks/thesis/" + name), deck);
   const auto check = test::run_crater("check " + deck.string());
   ASSERT_EQ(check.exit_code, 0) << check.out;
@@ -44,7 +45,7 @@ TEST_P(ThesisDeck, ChecksAndRuns50CyclesAtTheCoarsestSpacing) {
 
 INSTANTIATE_TEST_SUITE_P(Decks, ThesisDeck,
                          ::testing::Values("sphere6_quarter", "sphere8_quarter", "rcc8_full", "rcc8_quarter",
-                                           "fsp_quarter"));
+                                           "fsp_quarter", "studies/sphere8_fracture_energy"));
 
 // The demo's run: the 2.09 g sphere at 1000 m/s stops in the 50 mm plate. The empirical
 // formulas give 26 (NDRC), 28 (Li-Chen) and 32 mm (Forrestal) there; the experiment's deepest
