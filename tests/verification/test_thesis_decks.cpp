@@ -45,7 +45,7 @@ TEST_P(ThesisDeck, ChecksAndRuns50CyclesAtTheCoarsestSpacing) {
 
 INSTANTIATE_TEST_SUITE_P(Decks, ThesisDeck,
                          ::testing::Values("sphere6_quarter", "sphere8_quarter", "rcc8_full", "rcc8_quarter",
-                                           "fsp_quarter", "studies/sphere8_fracture_energy"));
+                                           "fsp_quarter", "studies/sphere8_cscm_explicit"));
 
 // The demo's run: the 2.09 g sphere at 1000 m/s stops in the 50 mm plate. The empirical
 // formulas give 26 (NDRC), 28 (Li-Chen) and 32 mm (Forrestal) there; the experiment's deepest

@@ -1,14 +1,21 @@
 *KEYWORD
 *TITLE
-Side study: sphere8_quarter.k with the CSCM's fracture energies scaled by GFSCALE
+Side study: sphere8_quarter.k with an explicit *MAT_CSCM whose knobs are parameters
 $ decks/thesis/sphere8_quarter.k with its *MAT_CSCM_CONCRETE replaced by the explicit *MAT_CSCM
-$ that `crater material cscm --fpc 42 --dagg 8` writes (UNITS 0), whose fracture energies GFC,
-$ GFT and GFS are scaled by GFSCALE. The damage law's softening rates depend on the fracture
-$ energy and the point's length only through Gf / l (src/materials/cscm/README.md, "Damage"), so
-$ GFSCALE = 2 at 2 mm particles regularises them as 1 mm particles are, and GFSCALE = 0.5 at
-$ 1 mm as 2 mm particles are: the study asks whether the regularisation length is what moves
-$ the depth when the particles are refined (decks/thesis/VALIDATION.md, "Side studies"), e.g.
-$   crater run decks/thesis/studies/sphere8_fracture_energy.k --set SPACING=1 --set GFSCALE=0.5 \
+$ that `crater material cscm --fpc 42 --dagg 8` writes (UNITS 0), with the knobs the side
+$ studies turn (decks/thesis/VALIDATION.md, "Side studies") as parameters; their defaults are
+$ the generated values, so that as written it is sphere8_quarter.k's concrete to the card's
+$ eight digits (the demo's 2 mm shot stops at 18.3 mm with the generated card and at 18.5 mm
+$ with this one: the shot's sensitivity to the last digits).
+$ - GFSCALE scales the fracture energies GFC, GFT and GFS. The damage law's softening rates
+$   depend on the fracture energy and the point's length only through Gf / l
+$   (src/materials/cscm/README.md, "Damage"), so GFSCALE = 2 at 2 mm particles regularises them
+$   as 1 mm particles are, 0.5 at 1 mm as 2 mm particles are, and 1e6 leaves no softening.
+$ - ALPHA, THETA, LAMDA: the compression meridian Ff = ALPHA - LAMDA exp(-BETA I1) + THETA I1
+$   (THETA = LAMDA = 0: a strength that does not grow with pressure).
+$ - XD: the cap's initial position X0 (10 GPa puts it beyond any pressure of the shot).
+$ For example, the 1 mm shot regularised as a 2 mm one:
+$   crater run decks/thesis/studies/sphere8_cscm_explicit.k --set SPACING=1 --set GFSCALE=0.5 \
 $     --set SIZE=160x160x50 --set CORE=56 --set LCTM=0
 *PARAMETER
 $ impact velocity (m/s), particle spacing (mm), density, the fracture energies' scale (the
@@ -17,6 +24,11 @@ R VEL     1000.0
 R SPACING 2.0
 R RHO     2.3e-6
 R GFSCALE 1.0
+$ the compression meridian (GPa, -, GPa) and the cap's initial position (GPa), as generated
+R ALPHA   0.01572564
+R THETA   0.33622042
+R LAMDA   0.0105
+R XD      0.09724013
 $ CSCM rate effects (IRATE: 1 on, as the thesis) and the projectile contact's penalty scale
 $ (SFS = SFM: 10, the thesis's)
 I IRATE   1
@@ -75,12 +87,12 @@ $ the particles' artificial viscosity: quadratic Q1 1.5, linear Q2 1.0 (the thes
 $     HGID       IHQ        QM       IBQ        Q1        Q2
          2         0       0.0         0       1.5       1.0
 *MAT_CSCM
-$ crater material cscm --fpc 42 --dagg 8 (UNITS 0), the fracture energies times GFSCALE
+$ crater material cscm --fpc 42 --dagg 8 (UNITS 0), the knobs above as parameters
          1      &RHO         1        0.    &IRATE        0.        0.         0
         0.
- 12.819743 14.040671 .01572564 .33622042    0.0105     19.29        0.        0.
+ 12.819743 14.040671    &ALPHA    &THETA    &LAMDA     19.29        0.        0.
    0.74735 .78764576      0.17 56.032492      0.66 .94387632      0.16 57.032492
-        5. .09724013      0.05      0.25     0.349
+        5.       &XD      0.05      0.25     0.349
       100.     &GFCX       0.1     &GFTX     &GFSX        5.        1.        0.
 6.753666-4      0.78.002712572      0.48 .02805629 .02805629        1.        1.
 $ the projectile: a rigid O-grid hex sphere (part 3), moving along z only
